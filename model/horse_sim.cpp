@@ -1,0 +1,696 @@
+// The horse on Simbody: bodies and joints, compliant ground, controller
+// coupling, events, integrators and the energy book. The only C++ of the
+// project; everything outside model/ sees horse.h alone.
+//
+// Simbody works in x-y with y up; the C interface reports x-z with z up.
+// Compile with -UNDEBUG (Debian's Simbody is built without NDEBUG).
+#include <Simbody.h>
+
+#include "horse.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+using namespace SimTK;
+
+namespace {
+
+// Discrete state kept in the Simbody State, so a State is a full snapshot.
+struct Discrete {
+    horse_control_state ctrl;
+    int contact[LIMB_COUNT];       // foot in the ground
+    double anchor_x[LIMB_COUNT];   // m, where the foot touched down
+    double k_scale;                // ground stiffness / nominal
+    int ground_stage;              // 0 waiting for change_time, 1 waiting for an aerial phase, 2 changed
+    double lost_elastic;           // J, horizontal spring energy released at lift-off
+    long events;
+};
+
+// Indices of the energy integrals kept as auxiliary continuous states z.
+enum {
+    Z_HIP = 0,                     // + limb: work of each hip/shoulder torque
+    Z_LEG = Z_HIP + LIMB_COUNT,    // + limb: work of each leg force
+    Z_BACK = Z_LEG + LIMB_COUNT,
+    Z_NECK,
+    Z_GROUND_LOSS,                 // energy dissipated by the ground dampers
+    Z_STOP_LOSS,                   // energy dissipated by the slider stops
+    Z_COUNT
+};
+
+// A spring-damper that only pushes: penetration d >= 0 at rate d_rate.
+// Returns the pushing force; elastic energy and dissipated power alongside.
+struct OneSided {
+    double force, elastic, loss_rate;
+};
+OneSided one_sided(double k, double c, double d, double d_rate)
+{
+    OneSided r{0.0, 0.0, 0.0};
+    if (d <= 0.0)
+        return r;
+    r.force = std::max(0.0, k * d + c * d_rate);
+    r.elastic = 0.5 * k * d * d;
+    // Elastic energy released minus work delivered to the body.
+    r.loss_rate = d_rate * (r.force - k * d);
+    return r;
+}
+
+// Everything the joints and feet receive at one state.
+struct Efforts {
+    horse_commands cmd;            // actuator efforts as applied
+    double stop_force[LIMB_COUNT]; // N on the slider, + lengthening
+    double foot_fx[LIMB_COUNT], foot_fz[LIMB_COUNT];
+    double elastic;                // J, ground and stop springs
+    double ground_loss_rate, stop_loss_rate;  // W
+};
+
+} // namespace
+
+struct horse_sim {
+    horse_config cfg;
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter{system};
+    GeneralForceSubsystem forces{system};
+    std::unique_ptr<MobilizedBody::Planar> body;
+    std::unique_ptr<MobilizedBody::Pin> rump, head;
+    std::unique_ptr<MobilizedBody::Pin> hip[LIMB_COUNT];
+    std::unique_ptr<MobilizedBody::Slider> leg[LIMB_COUNT];
+    mutable DiscreteVariableIndex disc_ix;
+    mutable ZIndex z0;
+    double hold_q[13];             // DRIVE_HOLD targets
+    // Positions of each joint's coordinate in the State's q and u (fixed
+    // after realizeModel); reading them directly avoids Simbody's lookups.
+    int qi_hip[LIMB_COUNT], qi_leg[LIMB_COUNT], qi_back, qi_neck;
+    int ui_hip[LIMB_COUNT], ui_leg[LIMB_COUNT], ui_back, ui_neck;
+    State initial;
+
+    // Run-time hooks, valid during horse_sim_run only.
+    horse_event_fn on_event = nullptr;
+    void *user = nullptr;
+
+    const Discrete &disc(const State &s) const
+    {
+        // static_cast: the type is ours; Simbody's downcast pays a dynamic_cast per call.
+        return static_cast<const Value<Discrete> &>(forces.getDiscreteVariable(s, disc_ix)).get();
+    }
+    Discrete &upd_disc(State &s) const
+    {
+        return static_cast<Value<Discrete> &>(forces.updDiscreteVariable(s, disc_ix)).upd();
+    }
+
+    Vec3 foot(const State &s, int i) const { return leg[i]->getBodyOriginLocation(s); }
+    Vec3 foot_velocity(const State &s, int i) const { return leg[i]->getBodyOriginVelocity(s); }
+
+    void sensors(const State &s, horse_sensors *in) const
+    {
+        const Discrete &d = disc(s);
+        const Vector &q = s.getQ(), &u = s.getU();
+        in->t = s.getTime();
+        for (int i = 0; i < LIMB_COUNT; i++) {
+            in->contact[i] = d.contact[i];
+            in->limb_angle[i] = q[qi_hip[i]];
+            in->limb_rate[i] = u[ui_hip[i]];
+            in->leg_length[i] = q[qi_leg[i]];
+            in->leg_rate[i] = u[ui_leg[i]];
+        }
+        in->back_angle = q[qi_back];
+        in->back_rate = u[ui_back];
+        in->neck_angle = q[qi_neck];
+        in->neck_rate = u[ui_neck];
+    }
+
+    void drive(const State &s, const horse_sensors &in, horse_commands *cmd) const
+    {
+        std::memset(cmd, 0, sizeof *cmd);
+        if (cfg.sim.drive == DRIVE_GALLOP) {
+            control_commands(&cfg.control, &cfg.gait, &disc(s).ctrl, &in, cmd);
+        } else if (cfg.sim.drive == DRIVE_HOLD) {
+            // Stiff joint holds for standing tests: near-rigid, well damped.
+            const double kr = 2e4, cr = 500, kl = 2e5, cl = 2000;
+            for (int i = 0; i < LIMB_COUNT; i++) {
+                cmd->hip_torque[i] = -kr * (in.limb_angle[i] - hold_q[2 * i]) - cr * in.limb_rate[i];
+                cmd->leg_force[i] = -kl * (in.leg_length[i] - hold_q[2 * i + 1]) - cl * in.leg_rate[i];
+            }
+            cmd->back_torque = -kr * (in.back_angle - hold_q[8]) - cr * in.back_rate;
+            cmd->neck_torque = -kr * (in.neck_angle - hold_q[9]) - cr * in.neck_rate;
+        }
+    }
+
+    // Efforts at a state realized to Velocity.
+    void efforts(const State &s, Efforts *e) const
+    {
+        horse_sensors in;
+        sensors(s, &in);
+        drive(s, in, &e->cmd);
+        const Discrete &d = disc(s);
+        const horse_body_params &b = cfg.body;
+        const horse_ground_params &g = cfg.ground;
+        e->elastic = e->ground_loss_rate = e->stop_loss_rate = 0.0;
+        for (int i = 0; i < LIMB_COUNT; i++) {
+            // Slider stops: push back into [min, max] only.
+            OneSided lo = one_sided(b.stop_stiffness, b.stop_damping,
+                                    b.leg_min_length - in.leg_length[i], -in.leg_rate[i]);
+            OneSided hi = one_sided(b.stop_stiffness, b.stop_damping,
+                                    in.leg_length[i] - b.leg_max_length, in.leg_rate[i]);
+            e->stop_force[i] = lo.force - hi.force;
+            e->elastic += lo.elastic + hi.elastic;
+            e->stop_loss_rate += lo.loss_rate + hi.loss_rate;
+
+            e->foot_fx[i] = e->foot_fz[i] = 0.0;
+            if (!g.enabled || !d.contact[i])
+                continue;
+            Vec3 p = foot(s, i), v = foot_velocity(s, i);
+            double kz = g.k_z * d.k_scale, kx = g.k_x * d.k_scale;
+            OneSided z = one_sided(kz, g.c_z, -p[1], -v[1]);
+            double dx = p[0] - d.anchor_x[i];
+            e->foot_fz[i] = z.force;
+            e->foot_fx[i] = -kx * dx - g.c_x * v[0];
+            e->elastic += z.elastic + 0.5 * kx * dx * dx;
+            e->ground_loss_rate += z.loss_rate + g.c_x * v[0] * v[0];
+        }
+    }
+
+    void settle(State &s, double t_event) const;
+    void fire_callbacks(const Discrete &before, const Discrete &after, double t) const;
+};
+
+namespace {
+
+// All forces of the horse but gravity, plus the power integrals.
+class HorseForce : public Force::Custom::Implementation {
+public:
+    explicit HorseForce(const horse_sim *h) : h_(h) {}
+
+    void realizeTopology(State &s) const override
+    {
+        Discrete d;
+        std::memset(&d, 0, sizeof d);
+        h_->disc_ix = h_->forces.allocateDiscreteVariable(s, Stage::Position, new Value<Discrete>(d));
+        h_->z0 = h_->forces.allocateZ(s, Vector(Z_COUNT, 0.0));
+    }
+
+    void calcForce(const State &s, Vector_<SpatialVec> &bodyForces, Vector_<Vec3> &,
+                   Vector &mobilityForces) const override
+    {
+        Efforts e;
+        h_->efforts(s, &e);
+        Vector &zdot = h_->forces.updZDot(s);
+        const Vector &u = s.getU();
+        for (int i = 0; i < LIMB_COUNT; i++) {
+            h_->hip[i]->applyOneMobilityForce(s, 0, e.cmd.hip_torque[i], mobilityForces);
+            h_->leg[i]->applyOneMobilityForce(s, 0, e.cmd.leg_force[i] + e.stop_force[i], mobilityForces);
+            if (e.foot_fx[i] != 0.0 || e.foot_fz[i] != 0.0)
+                h_->leg[i]->applyForceToBodyPoint(s, Vec3(0), Vec3(e.foot_fx[i], e.foot_fz[i], 0),
+                                                  bodyForces);
+            zdot[h_->z0 + Z_HIP + i] = e.cmd.hip_torque[i] * u[h_->ui_hip[i]];
+            zdot[h_->z0 + Z_LEG + i] = e.cmd.leg_force[i] * u[h_->ui_leg[i]];
+        }
+        h_->rump->applyOneMobilityForce(s, 0, e.cmd.back_torque, mobilityForces);
+        h_->head->applyOneMobilityForce(s, 0, e.cmd.neck_torque, mobilityForces);
+        zdot[h_->z0 + Z_BACK] = e.cmd.back_torque * u[h_->ui_back];
+        zdot[h_->z0 + Z_NECK] = e.cmd.neck_torque * u[h_->ui_neck];
+        zdot[h_->z0 + Z_GROUND_LOSS] = e.ground_loss_rate;
+        zdot[h_->z0 + Z_STOP_LOSS] = e.stop_loss_rate;
+    }
+
+    Real calcPotentialEnergy(const State &s) const override
+    {
+        Efforts e;
+        h_->efforts(s, &e);
+        return e.elastic;
+    }
+
+private:
+    const horse_sim *h_;
+};
+
+const Real INACTIVE = CONTROL_INACTIVE;
+
+// Touchdown (foot enters the ground) or lift-off (foot leaves it).
+class ContactEvent : public TriggeredEventHandler {
+public:
+    ContactEvent(const horse_sim *h, int limb, bool touchdown)
+        : TriggeredEventHandler(Stage::Position), h_(h), limb_(limb), touchdown_(touchdown)
+    {
+        getTriggerInfo().setTriggerOnRisingSignTransition(true);
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+        getTriggerInfo().setRequiredLocalizationTimeWindow(h->cfg.sim.event_window);
+    }
+    Real getValue(const State &s) const override
+    {
+        if (!h_->cfg.ground.enabled)
+            return INACTIVE;
+        bool in = h_->disc(s).contact[limb_];
+        if (touchdown_ == in)
+            return INACTIVE;
+        double z = h_->foot(s, limb_)[1];
+        return touchdown_ ? -z : z;
+    }
+    void handleEvent(State &s, Real, bool &) const override
+    {
+        h_->system.realize(s, Stage::Velocity);
+        Discrete before = h_->disc(s);
+        Discrete &d = h_->upd_disc(s);
+        d.events++;
+        if (touchdown_) {
+            d.contact[limb_] = 1;
+            d.anchor_x[limb_] = h_->foot(s, limb_)[0];
+        } else {
+            double dx = h_->foot(s, limb_)[0] - d.anchor_x[limb_];
+            d.lost_elastic += 0.5 * h_->cfg.ground.k_x * d.k_scale * dx * dx;
+            d.contact[limb_] = 0;
+        }
+        if (h_->on_event)
+            h_->on_event(touchdown_ ? HORSE_EV_TOUCHDOWN : HORSE_EV_LIFTOFF, limb_, s.getTime(), h_->user);
+        (void)before;
+        h_->settle(s, s.getTime());
+    }
+
+private:
+    const horse_sim *h_;
+    int limb_;
+    bool touchdown_;
+};
+
+// A controller transition came due.
+class ControlEvent : public TriggeredEventHandler {
+public:
+    ControlEvent(const horse_sim *h, int witness)
+        : TriggeredEventHandler(Stage::Velocity), h_(h), w_(witness)
+    {
+        getTriggerInfo().setTriggerOnRisingSignTransition(true);
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+        getTriggerInfo().setRequiredLocalizationTimeWindow(h->cfg.sim.event_window);
+    }
+    Real getValue(const State &s) const override
+    {
+        if (h_->cfg.sim.drive != DRIVE_GALLOP)
+            return INACTIVE;
+        horse_sensors in;
+        h_->sensors(s, &in);
+        double w[CONTROL_N_WITNESS];
+        control_witnesses(&h_->cfg.control, &h_->cfg.gait, &h_->disc(s).ctrl, &in, w);
+        return w[w_];
+    }
+    void handleEvent(State &s, Real, bool &) const override
+    {
+        h_->upd_disc(s).events++;
+        h_->settle(s, s.getTime());
+    }
+
+private:
+    const horse_sim *h_;
+    int w_;
+};
+
+// The scheduled change of ground stiffness (Fig. 7 disturbance).
+class GroundChangeEvent : public TriggeredEventHandler {
+public:
+    explicit GroundChangeEvent(const horse_sim *h) : TriggeredEventHandler(Stage::Time), h_(h)
+    {
+        getTriggerInfo().setTriggerOnRisingSignTransition(true);
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+        getTriggerInfo().setRequiredLocalizationTimeWindow(h->cfg.sim.event_window);
+    }
+    Real getValue(const State &s) const override
+    {
+        if (h_->cfg.ground.change_time < 0 || h_->disc(s).ground_stage != 0)
+            return INACTIVE;
+        return s.getTime() - h_->cfg.ground.change_time;
+    }
+    void handleEvent(State &s, Real, bool &) const override
+    {
+        Discrete &d = h_->upd_disc(s);
+        d.events++;
+        d.ground_stage = 1;
+        h_->settle(s, s.getTime());
+    }
+
+private:
+    const horse_sim *h_;
+};
+
+} // namespace
+
+// After any event: let the controller apply its due transitions, and make a
+// pending ground change once every foot is out of the ground.
+void horse_sim::settle(State &s, double t) const
+{
+    system.realize(s, Stage::Velocity);
+    Discrete before = disc(s);
+    Discrete &d = upd_disc(s);
+    if (d.ground_stage == 1) {
+        bool airborne = true;
+        for (int i = 0; i < LIMB_COUNT; i++)
+            airborne = airborne && !d.contact[i];
+        if (airborne) {
+            d.k_scale = cfg.ground.k_after / cfg.ground.k_z;
+            d.ground_stage = 2;
+        }
+    }
+    if (cfg.sim.drive == DRIVE_GALLOP) {
+        horse_sensors in;
+        sensors(s, &in);
+        control_update(&cfg.control, &cfg.gait, &d.ctrl, &in);
+    }
+    fire_callbacks(before, d, t);
+}
+
+void horse_sim::fire_callbacks(const Discrete &before, const Discrete &after, double t) const
+{
+    if (!on_event)
+        return;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        if (after.ctrl.n_retract[i] != before.ctrl.n_retract[i])
+            on_event(HORSE_EV_RETRACT, i, t, user);
+        if (before.ctrl.phase[i] == PHASE_STANCE && after.ctrl.phase[i] != PHASE_STANCE)
+            on_event(HORSE_EV_STANCE_END, i, t, user);
+    }
+}
+
+namespace {
+
+Body::Rigid rigid(double m, Vec3 com, double izz)
+{
+    // Planar motion uses Izz only; the other moments just keep the
+    // inertia physical.
+    Inertia central(izz, izz, izz);
+    return Body::Rigid(MassProperties(m, com, central.shiftFromMassCenter(com, m)));
+}
+
+Vec3 xz(double x, double z) { return Vec3(x, z, 0); }
+
+} // namespace
+
+static void build(horse_sim *h)
+{
+    const horse_body_params &b = h->cfg.body;
+    Force::Gravity(h->forces, h->matter, -YAxis, b.gravity);
+
+    Body::Rigid body = rigid(b.body_mass, xz(b.body_com_x, b.body_com_z), b.body_inertia);
+    Body::Rigid rump = rigid(b.rump_mass, xz(b.rump_com_x, b.rump_com_z), b.rump_inertia);
+    Body::Rigid head = rigid(b.head_mass, xz(b.head_com_x, b.head_com_z), b.head_inertia);
+
+    h->body.reset(new MobilizedBody::Planar(h->matter.Ground(), Transform(), body, Transform()));
+    h->rump.reset(new MobilizedBody::Pin(*h->body, Transform(), rump, Transform()));
+    h->head.reset(new MobilizedBody::Pin(*h->body, Transform(xz(b.neck_x, b.neck_z)), head, Transform()));
+    // The slider moves along the leg: F and M frames turned so x points down the leg.
+    Transform down(Rotation(-Pi / 2, ZAxis), Vec3(0));
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        int fore = i >= LIMB_FORE1;
+        Body::Rigid upper = rigid(b.upper_mass[fore], xz(0, -b.upper_com[fore]), b.upper_inertia[fore]);
+        Body::Rigid lower = rigid(b.lower_mass[fore], xz(0, b.lower_com[fore]), b.lower_inertia[fore]);
+        MobilizedBody &parent = fore ? (MobilizedBody &)*h->body : (MobilizedBody &)*h->rump;
+        Vec3 pin = fore ? xz(b.shoulder_x, b.shoulder_z) : xz(b.hip_x, b.hip_z);
+        h->hip[i].reset(new MobilizedBody::Pin(parent, Transform(pin), upper, Transform()));
+        h->leg[i].reset(new MobilizedBody::Slider(*h->hip[i], down, lower, down));
+    }
+
+    Force::Custom(h->forces, new HorseForce(h));
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        h->system.addEventHandler(new ContactEvent(h, i, true));
+        h->system.addEventHandler(new ContactEvent(h, i, false));
+    }
+    for (int w = 0; w < CONTROL_N_WITNESS; w++)
+        h->system.addEventHandler(new ControlEvent(h, w));
+    h->system.addEventHandler(new GroundChangeEvent(h));
+}
+
+// Airborne start: joints at their targets, lowest foot at the clearance.
+static void initial_state(horse_sim *h)
+{
+    const horse_config &c = h->cfg;
+    State s = h->system.realizeTopology();
+    h->system.realizeModel(s);
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        h->qi_hip[i] = h->hip[i]->getFirstQIndex(s);
+        h->ui_hip[i] = h->hip[i]->getFirstUIndex(s);
+        h->qi_leg[i] = h->leg[i]->getFirstQIndex(s);
+        h->ui_leg[i] = h->leg[i]->getFirstUIndex(s);
+    }
+    h->qi_back = h->rump->getFirstQIndex(s);
+    h->ui_back = h->rump->getFirstUIndex(s);
+    h->qi_neck = h->head->getFirstQIndex(s);
+    h->ui_neck = h->head->getFirstUIndex(s);
+    h->body->setOneQ(s, 0, c.start.pitch);
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        h->hip[i]->setOneQ(s, 0, c.gait.aerial_angle[i]);
+        double len = i == LIMB_HIND1 ? c.control.leg_long_length : c.control.leg_short_length;
+        h->leg[i]->setOneQ(s, 0, len);
+    }
+    h->rump->setOneQ(s, 0, c.control.back_target);
+    h->head->setOneQ(s, 0, c.control.neck_target);
+    h->system.realize(s, Stage::Position);
+    double lowest = Infinity;
+    for (int i = 0; i < LIMB_COUNT; i++)
+        lowest = std::min(lowest, h->foot(s, i)[1]);
+    h->body->setOneQ(s, 2, c.start.foot_clearance - lowest);
+    double vx = c.start.vx < 0 ? c.gait.speed : c.start.vx;
+    h->body->setOneU(s, 1, vx);
+    h->body->setOneU(s, 2, c.start.vz);
+    h->system.realize(s, Stage::Velocity);
+
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        h->hold_q[2 * i] = h->hip[i]->getOneQ(s, 0);
+        h->hold_q[2 * i + 1] = h->leg[i]->getOneQ(s, 0);
+    }
+    h->hold_q[8] = h->rump->getOneQ(s, 0);
+    h->hold_q[9] = h->head->getOneQ(s, 0);
+
+    Discrete &d = h->upd_disc(s);
+    d.k_scale = 1.0;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        Vec3 p = h->foot(s, i);
+        d.contact[i] = c.ground.enabled && p[1] < 0.0;
+        d.anchor_x[i] = p[0];
+    }
+    control_init(&c.control, &d.ctrl, c.start.first_retract_time);
+    if (c.sim.drive == DRIVE_GALLOP) {
+        horse_sensors in;
+        h->sensors(s, &in);
+        control_update(&c.control, &c.gait, &d.ctrl, &in);
+    }
+    h->initial = s;
+}
+
+extern "C" horse_sim *horse_sim_create(const horse_config *c, char *err, size_t errlen)
+{
+    if (horse_config_check(c, err, errlen))
+        return nullptr;
+    try {
+        horse_sim *h = new horse_sim;
+        h->cfg = *c;
+        build(h);
+        initial_state(h);
+        return h;
+    } catch (const std::exception &e) {
+        std::snprintf(err, errlen, "building the model failed: %s", e.what());
+        return nullptr;
+    }
+}
+
+extern "C" void horse_sim_destroy(horse_sim *sim) { delete sim; }
+
+// Mechanical energy terms at a state realized to Velocity.
+struct Energy {
+    double kinetic, gravity, elastic;
+};
+static Energy energy(const horse_sim *h, const State &s)
+{
+    Efforts e;
+    h->efforts(s, &e);
+    double m = h->matter.calcSystemMass(s);
+    Vec3 com = h->matter.calcSystemMassCenterLocationInGround(s);
+    return Energy{h->matter.calcKineticEnergy(s), m * h->cfg.body.gravity * com[1], e.elastic};
+}
+
+static void fill_sample(const horse_sim *h, const State &s, double e0, horse_sample *o)
+{
+    const Discrete &d = h->disc(s);
+    Efforts e;
+    h->efforts(s, &e);
+    Vec3 com = h->matter.calcSystemMassCenterLocationInGround(s);
+    Vec3 vcom = h->matter.calcSystemMassCenterVelocityInGround(s);
+    o->t = s.getTime();
+    o->com_x = com[0];
+    o->com_z = com[1];
+    o->com_vx = vcom[0];
+    o->com_vz = vcom[1];
+    o->pitch = h->body->getOneQ(s, 0);
+    o->pitch_rate = h->body->getOneU(s, 0);
+    o->body_x = h->body->getOneQ(s, 1);
+    o->body_z = h->body->getOneQ(s, 2);
+    o->back_angle = h->rump->getOneQ(s, 0);
+    o->neck_angle = h->head->getOneQ(s, 0);
+    const Vector &z = s.getZ();
+    o->work_actuators = 0;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        Vec3 p = h->foot(s, i);
+        double trunk_pitch = i >= LIMB_FORE1 ? o->pitch : o->pitch + o->back_angle;
+        o->contact[i] = d.contact[i];
+        o->phase[i] = d.ctrl.phase[i];
+        o->fx[i] = e.foot_fx[i];
+        o->fz[i] = e.foot_fz[i];
+        o->angle[i] = h->hip[i]->getOneQ(s, 0);
+        o->angle_vertical[i] = o->angle[i] + trunk_pitch;
+        o->length[i] = h->leg[i]->getOneQ(s, 0);
+        o->foot_x[i] = p[0];
+        o->foot_z[i] = p[1];
+        o->hip_torque[i] = e.cmd.hip_torque[i];
+        o->leg_force[i] = e.cmd.leg_force[i];
+        o->work_hip[i] = z[h->z0 + Z_HIP + i];
+        o->work_leg[i] = z[h->z0 + Z_LEG + i];
+        o->work_actuators += o->work_hip[i] + o->work_leg[i];
+    }
+    o->work_back = z[h->z0 + Z_BACK];
+    o->work_neck = z[h->z0 + Z_NECK];
+    o->work_actuators += o->work_back + o->work_neck;
+    o->dissipated_ground = z[h->z0 + Z_GROUND_LOSS] + d.lost_elastic;
+    o->dissipated_stops = z[h->z0 + Z_STOP_LOSS];
+    Energy en = energy(h, s);
+    o->e_kinetic = en.kinetic;
+    o->e_gravity = en.gravity;
+    o->e_elastic = en.elastic;
+    o->energy_balance = (en.kinetic + en.gravity + en.elastic - e0) -
+                        (o->work_actuators - o->dissipated_ground - o->dissipated_stops);
+}
+
+// A trunk segment in the ground, or a state no gallop can reach: the run ends.
+static bool fell(const horse_sim *h, const State &s, char *why, size_t n)
+{
+    const horse_body_params &b = h->cfg.body;
+    const Vector &y = s.getY();
+    for (int i = 0; i < y.size(); i++)
+        if (!std::isfinite(y[i])) {
+            std::snprintf(why, n, "the state is not finite");
+            return true;
+        }
+    // Without ground or controller (physics tests) a tumble is no fall.
+    if (!h->cfg.ground.enabled || h->cfg.sim.drive != DRIVE_GALLOP)
+        return false;
+    struct Point {
+        const MobilizedBody *mb;
+        Vec3 p;
+        const char *name;
+    } pts[] = {
+        {h->rump.get(), xz(-b.rump_length, -b.trunk_depth / 2), "the rump"},
+        {h->rump.get(), xz(-b.rump_length, b.trunk_depth / 2), "the rump"},
+        {h->body.get(), xz(0, -b.trunk_depth / 2), "the belly"},
+        {h->body.get(), xz(b.body_length, -b.trunk_depth / 2), "the chest"},
+        {h->body.get(), xz(b.body_length, b.trunk_depth / 2), "the withers"},
+        {h->head.get(), xz(b.nose_x, b.nose_z), "the head"},
+    };
+    for (const Point &pt : pts) {
+        double z = pt.mb->findStationLocationInGround(s, pt.p)[1];
+        if (z < 0) {
+            std::snprintf(why, n, "%s touched the ground", pt.name);
+            return true;
+        }
+    }
+    double pitch = h->body->getOneQ(s, 0);
+    if (std::fabs(pitch) > 1.2) {
+        std::snprintf(why, n, "body pitch %.2f rad is beyond +-1.2 rad", pitch);
+        return true;
+    }
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        double a = h->hip[i]->getOneQ(s, 0);
+        if (std::fabs(a) > 2.0) {
+            std::snprintf(why, n, "%s limb angle %.2f rad is beyond +-2 rad (the leg spun)",
+                          control_limb_name(i), a);
+            return true;
+        }
+    }
+    return false;
+}
+
+static Integrator *make_integrator(const horse_sim *h)
+{
+    const horse_sim_options &o = h->cfg.sim;
+    Integrator *in = nullptr;
+    switch (o.integrator) {
+    case INTEGRATOR_RK3: in = new RungeKutta3Integrator(h->system); break;
+    case INTEGRATOR_RK_FELDBERG: in = new RungeKuttaFeldbergIntegrator(h->system); break;
+    case INTEGRATOR_CPODES: in = new CPodesIntegrator(h->system, CPodes::BDF, CPodes::Newton); break;
+    default: in = new RungeKuttaMersonIntegrator(h->system); break;
+    }
+    if (o.integrator == INTEGRATOR_FIXED) {
+        in->setFixedStepSize(o.fixed_step);
+    } else {
+        in->setAccuracy(o.accuracy);
+        in->setMaximumStepSize(o.max_step);
+    }
+    return in;
+}
+
+extern "C" int horse_sim_run(horse_sim *h, double t_end, horse_sample_fn on_sample,
+                             horse_event_fn on_event, void *user, horse_result *out)
+{
+    std::memset(out, 0, sizeof *out);
+    out->status = HORSE_COMPLETED;
+    h->on_event = on_event;
+    h->user = user;
+    std::unique_ptr<Integrator> integ(make_integrator(h));
+    try {
+        TimeStepper ts(h->system, *integ);
+        ts.initialize(h->initial);
+        const State &s0 = ts.getState();
+        h->system.realize(s0, Stage::Velocity);
+        Energy en0 = energy(h, s0);
+        double e0 = en0.kinetic + en0.gravity + en0.elastic;
+        double x0 = h->matter.calcSystemMassCenterLocationInGround(s0)[0];
+        // Without a sampler, stop only every 10 ms for the fall check: each
+        // stop costs Simbody an interpolated State.
+        double dt = on_sample ? h->cfg.sim.output_interval : 0.01;
+        horse_sample smp;
+        for (long k = 0;; k++) {
+            double t = k * dt;
+            if (t > t_end + 1e-12)
+                break;
+            if (k > 0)
+                ts.stepTo(std::min(t, t_end));
+            const State &s = ts.getState();
+            h->system.realize(s, Stage::Velocity);
+            out->t_end = s.getTime();
+            out->distance = h->matter.calcSystemMassCenterLocationInGround(s)[0] - x0;
+            if (fell(h, s, out->reason, sizeof out->reason)) {
+                out->status = HORSE_FELL;
+                break;
+            }
+            if (on_sample) {
+                fill_sample(h, s, e0, &smp);
+                if (on_sample(&smp, user)) {
+                    out->status = HORSE_STOPPED;
+                    std::snprintf(out->reason, sizeof out->reason, "stopped by the caller");
+                    break;
+                }
+            }
+            if (t >= t_end)
+                break;
+        }
+        out->events = h->disc(ts.getState()).events;
+    } catch (const std::exception &e) {
+        out->status = HORSE_FAILED;
+        std::snprintf(out->reason, sizeof out->reason, "integration failed: %s", e.what());
+    }
+    out->steps = integ->getNumStepsTaken();
+    out->realizations = integ->getNumRealizations();
+    out->mean_speed = out->t_end > 0 ? out->distance / out->t_end : 0.0;
+    h->on_event = nullptr;
+    h->user = nullptr;
+    return out->status;
+}
+
+extern "C" void horse_sim_mass_report(horse_sim *h, horse_mass_report *out)
+{
+    State s = h->initial;
+    h->system.realize(s, Stage::Position);
+    out->total_mass = h->matter.calcSystemMass(s);
+    Vec3 com = h->matter.calcSystemMassCenterLocationInGround(s);
+    Vec3 local = h->body->findStationAtGroundPoint(s, com);
+    out->com_x = local[0];
+    out->com_z = local[1];
+    out->pitch_inertia = h->matter.calcSystemCentralInertiaInGround(s).getMoments()[2];
+}
