@@ -131,10 +131,18 @@ static int apply_one(const horse_control_params *p, const horse_gait *g,
             int was_swing = s->phase[i] == PHASE_SWING;
             s->phase[i] = PHASE_STANCE;
             s->t_off[i] = -1.0;
+            /* Landing before retraction began. A first limb whose clock is
+             * still pending may count it as its retraction start; a second
+             * limb's trigger is void once it has landed. */
             if (was_swing) {
-                int first = i == LIMB_HIND1 || i == LIMB_FORE1;
-                if (!first || p->early_touchdown_starts_clock)
+                if (i == LIMB_HIND1 && s->hind1_clock_armed && p->early_touchdown_starts_clock)
                     start_retraction(p, s, i, t);
+                else if (i == LIMB_FORE1 && s->fore1_clock_armed && p->early_touchdown_starts_clock)
+                    start_retraction(p, s, i, t);
+                else if (i == LIMB_HIND2)
+                    s->hind2_trigger_armed = 0;
+                else if (i == LIMB_FORE2)
+                    s->fore2_trigger_armed = 0;
             }
             return 1;
         }

@@ -68,6 +68,7 @@ void horse_default_config(horse_config *c)
     c->start.vx = -1.0;
     c->start.vz = -0.158;
     c->start.pitch = 0.0;
+    c->start.pitch_rate = 0.0;
     c->start.first_retract_time = 0.03;
 
     c->sim.integrator = INTEGRATOR_RK_MERSON;

@@ -58,6 +58,7 @@ typedef struct horse_start_params {
     double foot_clearance;          /* m, height of the lowest foot */
     double vx, vz;                  /* m/s, trunk velocity; vx < 0 means "use gait speed" */
     double pitch;                   /* rad, body pitch */
+    double pitch_rate;              /* rad/s, whole horse spinning as one (tumble tests) */
     double first_retract_time;      /* s, hind1 starts retracting */
 } horse_start_params;
 

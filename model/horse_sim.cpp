@@ -451,6 +451,7 @@ static void initial_state(horse_sim *h)
     double vx = c.start.vx < 0 ? c.gait.speed : c.start.vx;
     h->body->setOneU(s, 1, vx);
     h->body->setOneU(s, 2, c.start.vz);
+    h->body->setOneU(s, 0, c.start.pitch_rate);
     h->system.realize(s, Stage::Velocity);
 
     for (int i = 0; i < LIMB_COUNT; i++) {

@@ -1,0 +1,218 @@
+/* Physics checks of the model: mass table, energy conservation and
+ * balance, static sinkage, integrator convergence. */
+#include "check.h"
+#include "horse.h"
+
+#include <string.h>
+
+typedef struct {
+    horse_sample last;
+    double max_balance;        /* J, largest |energy_balance| seen */
+    double max_energy;         /* J, largest |mechanical energy| seen, for scale */
+    double max_fz_sum;
+} run_log;
+
+static int log_sample(const horse_sample *s, void *user)
+{
+    run_log *l = user;
+    l->last = *s;
+    if (fabs(s->energy_balance) > l->max_balance)
+        l->max_balance = fabs(s->energy_balance);
+    double e = fabs(s->e_kinetic) + fabs(s->e_gravity) + fabs(s->e_elastic);
+    if (e > l->max_energy)
+        l->max_energy = e;
+    return 0;
+}
+
+static int run(const horse_config *c, double t_end, run_log *l, horse_result *r)
+{
+    char err[256];
+    memset(l, 0, sizeof *l);
+    horse_sim *h = horse_sim_create(c, err, sizeof err);
+    if (!h) {
+        fprintf(stderr, "create failed: %s\n", err);
+        return -1;
+    }
+    int status = horse_sim_run(h, t_end, log_sample, NULL, l, r);
+    horse_sim_destroy(h);
+    return status;
+}
+
+/* Mass and centre of mass of the assembled model against the parameter table. */
+static void test_mass_table(void)
+{
+    horse_config c;
+    horse_default_config(&c);
+    /* Legs straight down and no joint offsets, so the table's positions apply. */
+    for (int i = 0; i < LIMB_COUNT; i++)
+        c.gait.aerial_angle[i] = 0.0;
+    c.control.back_target = c.control.neck_target = 0.0;
+    c.control.leg_short_length = c.control.leg_long_length = 0.70;
+    char err[256];
+    horse_sim *h = horse_sim_create(&c, err, sizeof err);
+    CHECK(h != NULL, "%s", err);
+    if (!h)
+        return;
+    horse_mass_report m;
+    horse_sim_mass_report(h, &m);
+    horse_sim_destroy(h);
+
+    const horse_body_params *b = &c.body;
+    double mass = b->rump_mass + b->body_mass + b->head_mass;
+    double mx = b->rump_mass * b->rump_com_x + b->body_mass * b->body_com_x +
+                b->head_mass * (b->neck_x + b->head_com_x);
+    double mz = b->rump_mass * b->rump_com_z + b->body_mass * b->body_com_z +
+                b->head_mass * (b->neck_z + b->head_com_z);
+    for (int fore = 0; fore < 2; fore++) {
+        double px = fore ? b->shoulder_x : b->hip_x, pz = fore ? b->shoulder_z : b->hip_z;
+        double up = b->upper_mass[fore], lo = b->lower_mass[fore];
+        mass += 2 * (up + lo);
+        mx += 2 * (up + lo) * px;
+        mz += 2 * (up * (pz - b->upper_com[fore]) + lo * (pz - 0.70 + b->lower_com[fore]));
+    }
+    CHECK_NEAR(m.total_mass, 135.0, 0.05, "total mass (kg) against the 135 kg horse of the paper");
+    CHECK_NEAR(m.total_mass, mass, 1e-9, "assembled mass against the table (kg)");
+    CHECK_NEAR(m.com_x, mx / mass, 1e-9, "centre of mass x against the table (m)");
+    CHECK_NEAR(m.com_z, mz / mass, 1e-9, "centre of mass z against the table (m)");
+    /* Horses carry about 55-65 % of their weight on the fore limbs. */
+    double fore_share = (m.com_x - b->hip_x) / (b->shoulder_x - b->hip_x);
+    CHECK(fore_share > 0.55 && fore_share < 0.65, "fore share of weight %.3f", fore_share);
+}
+
+/* No ground, no actuation, no damping: a spinning, flailing horse in free
+ * fall keeps its energy to the integrator's accuracy. */
+static void test_passive_tumble(void)
+{
+    double tol[2] = {1e-4, 1e-6}, drift[2];
+    for (int k = 0; k < 2; k++) {
+        horse_config c;
+        horse_default_config(&c);
+        c.ground.enabled = 0;
+        c.sim.drive = DRIVE_PASSIVE;
+        c.body.stop_damping = 0.0;
+        c.start.pitch_rate = 3.0;
+        c.start.vz = 2.0;
+        c.sim.accuracy = tol[k];
+        c.sim.output_interval = 0.01;
+        run_log l;
+        horse_result r;
+        int st = run(&c, 10.0, &l, &r);
+        CHECK(st == HORSE_COMPLETED, "tumble ended %s: %s", horse_status_name(st), r.reason);
+        CHECK(l.last.work_actuators == 0.0 && l.last.dissipated_ground == 0.0,
+              "nothing may do work in the tumble");
+        drift[k] = l.max_balance / l.max_energy;
+    }
+    /* Relative drift bounded by the accuracy, and it falls with it. */
+    CHECK(drift[0] < 1e-3, "relative energy drift %.3g at accuracy 1e-4", drift[0]);
+    CHECK(drift[1] < drift[0] / 10, "drift %.3g at 1e-6 is not 10x below %.3g at 1e-4", drift[1], drift[0]);
+}
+
+/* Active gallop with ground: change of mechanical energy equals actuator
+ * work minus what the ground and stops dissipate. */
+static void test_energy_balance(void)
+{
+    horse_config c;
+    horse_default_config(&c);
+    c.sim.accuracy = 1e-6;
+    run_log l;
+    horse_result r;
+    int st = run(&c, 2.0, &l, &r);
+    CHECK(st == HORSE_COMPLETED, "gallop ended %s at %.3f s: %s", horse_status_name(st), r.t_end, r.reason);
+    CHECK(fabs(l.last.work_actuators) > 100.0, "actuators did %.1f J: the check needs work done",
+          l.last.work_actuators);
+    CHECK(l.last.dissipated_ground > 10.0, "ground dissipated %.1f J", l.last.dissipated_ground);
+    /* 0.05 % of the energy in play over 2 s at accuracy 1e-6. */
+    CHECK(l.max_balance < 5e-4 * l.max_energy, "energy balance residual %.4g J of %.1f J",
+          l.max_balance, l.max_energy);
+}
+
+/* Standing on the ground with every joint held: each foot sinks by its load
+ * over the ground stiffness, and the loads follow the lever rule. */
+static void test_standing_sinkage(void)
+{
+    horse_config c;
+    horse_default_config(&c);
+    for (int i = 0; i < LIMB_COUNT; i++)
+        c.gait.aerial_angle[i] = 0.0;
+    c.control.back_target = c.control.neck_target = 0.0;
+    c.control.leg_short_length = c.control.leg_long_length = 0.70;
+    c.sim.drive = DRIVE_HOLD;
+    c.start.vx = 0.0;
+    c.start.vz = 0.0;
+    c.start.foot_clearance = 0.001;
+    char err[256];
+    horse_sim *h = horse_sim_create(&c, err, sizeof err);
+    CHECK(h != NULL, "%s", err);
+    if (!h)
+        return;
+    horse_mass_report m;
+    horse_sim_mass_report(h, &m);
+    run_log l;
+    horse_result r;
+    memset(&l, 0, sizeof l);
+    int st = horse_sim_run(h, 3.0, log_sample, NULL, &l, &r);
+    horse_sim_destroy(h);
+    CHECK(st == HORSE_COMPLETED, "standing ended %s", horse_status_name(st));
+    const horse_body_params *b = &c.body;
+    double weight = m.total_mass * b->gravity;
+    double fore = weight * (m.com_x - b->hip_x) / (b->shoulder_x - b->hip_x) / 2;
+    double hind = weight / 2 - fore;
+    double sum = 0;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        double load = i >= LIMB_FORE1 ? fore : hind;
+        CHECK(l.last.contact[i], "%s is not on the ground", control_limb_name(i));
+        CHECK_NEAR(-l.last.foot_z[i], load / c.ground.k_z, 0.01 * load / c.ground.k_z,
+                   "sinkage (m) = load / ground stiffness");
+        sum += l.last.fz[i];
+    }
+    CHECK_NEAR(sum, weight, 1e-3 * weight, "ground carries the weight (N)");
+    CHECK(fabs(l.last.com_vz) < 1e-4, "still moving: com_vz %.3g m/s", l.last.com_vz);
+}
+
+/* Tightening the accuracy converges the trajectory; the fixed 0.4 ms step of
+ * the paper agrees with the converged result. */
+static void test_convergence(void)
+{
+    double acc[] = {1e-3, 1e-4, 1e-5, 1e-6};
+    int n = (int)(sizeof acc / sizeof acc[0]);
+    double err[4];
+    double T = 1.0;
+    horse_config c;
+    horse_default_config(&c);
+    c.sim.output_interval = 0.01;
+    c.sim.accuracy = 1e-9;
+    run_log ref;
+    horse_result r;
+    CHECK(run(&c, T, &ref, &r) == HORSE_COMPLETED, "reference run: %s", r.reason);
+    for (int k = 0; k < n; k++) {
+        run_log l;
+        c.sim.accuracy = acc[k];
+        run(&c, T, &l, &r);
+        err[k] = hypot(l.last.com_x - ref.last.com_x, l.last.com_z - ref.last.com_z);
+        printf("accuracy %.0e: centre-of-mass error at %.1f s %.3e m, %ld steps\n", acc[k], T, err[k], r.steps);
+    }
+    /* Error controlled integration: the global error shrinks with the
+     * tolerance, by at least 3x for every 100x over this range. */
+    CHECK(err[n - 1] < 1e-5, "error %.3g m at accuracy 1e-6", err[n - 1]);
+    CHECK(err[2] < err[0] / 3, "1e-5 (%.3g) not below 1e-3 (%.3g) / 3", err[2], err[0]);
+    CHECK(err[3] < err[1] / 3, "1e-6 (%.3g) not below 1e-4 (%.3g) / 3", err[3], err[1]);
+
+    c.sim.integrator = INTEGRATOR_FIXED;
+    run_log f;
+    CHECK(run(&c, T, &f, &r) == HORSE_COMPLETED, "fixed-step run: %s", r.reason);
+    double e_fixed = hypot(f.last.com_x - ref.last.com_x, f.last.com_z - ref.last.com_z);
+    printf("fixed 0.4 ms: error %.3e m, %ld steps\n", e_fixed, r.steps);
+    /* A millimetre after 1 s of galloping: the paper's scheme and ours
+     * describe the same motion. */
+    CHECK(e_fixed < 1e-3, "fixed 0.4 ms step is %.3g m from the reference", e_fixed);
+}
+
+int main(void)
+{
+    test_mass_table();
+    test_passive_tumble();
+    test_energy_balance();
+    test_standing_sinkage();
+    test_convergence();
+    return check_summary();
+}
