@@ -1,0 +1,33 @@
+/* The subcommands of `horse` (experiments/horse.c dispatches to them).
+ * Each gets argv[0] = its own name and handles its own --help. */
+#ifndef HORSE_COMMANDS_H
+#define HORSE_COMMANDS_H
+
+#include <stdio.h>
+
+/* Exit statuses shared by every subcommand. */
+enum horse_exit {
+    HORSE_EXIT_OK = 0,
+    HORSE_EXIT_FAILURE = 1,      /* internal failure: integrator, I/O */
+    HORSE_EXIT_BAD_INPUT = 2,    /* bad command line or gait file */
+    HORSE_EXIT_FELL = 3,         /* simulate: the horse fell */
+    HORSE_EXIT_INTERRUPTED = 130 /* SIGINT (SIGTERM: 143) */
+};
+
+typedef struct horse_command {
+    const char *name;
+    const char *summary;                 /* one line for `horse --help` */
+    int (*run)(int argc, char **argv);
+    void (*usage)(FILE *f);
+} horse_command;
+
+int cmd_simulate(int argc, char **argv);
+void usage_simulate(FILE *f);
+
+int cmd_bench(int argc, char **argv);
+void usage_bench(FILE *f);
+
+int cmd_params(int argc, char **argv);
+void usage_params(FILE *f);
+
+#endif

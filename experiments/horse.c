@@ -1,0 +1,76 @@
+/* horse: the command line of the galloping horse model.
+ *   horse SUBCOMMAND [ARGS...]      horse --help      horse help SUBCOMMAND */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+
+static const horse_command commands[] = {
+    { "simulate", "run one gait file, write a CSV record and a summary", cmd_simulate, usage_simulate },
+    { "bench", "time a gallop on this machine (realtime factor, cost per evaluation)", cmd_bench, usage_bench },
+    { "params", "list every gait-file key with default, unit, range", cmd_params, usage_params },
+};
+#define N_COMMANDS (sizeof commands / sizeof commands[0])
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: horse SUBCOMMAND [ARGS...]\n"
+            "       horse help SUBCOMMAND | horse SUBCOMMAND --help\n"
+            "\n"
+            "A reproduction of Herr & McMahon (2001), \"A galloping horse model\", on Simbody.\n"
+            "\n"
+            "subcommands:\n");
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fprintf(f,
+            "\n"
+            "exit status: 0 success, 1 failure, 2 bad input (command line, gait file),\n"
+            "3 the horse fell (simulate), 130 interrupted\n");
+}
+
+static const horse_command *find(const char *name)
+{
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        if (strcmp(commands[i].name, name) == 0)
+            return &commands[i];
+    return NULL;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    const char *sub = argv[1];
+    if (strcmp(sub, "--help") == 0 || strcmp(sub, "-h") == 0) {
+        usage(stdout);
+        return HORSE_EXIT_OK;
+    }
+    if (strcmp(sub, "help") == 0) {
+        if (argc == 2) {
+            usage(stdout);
+            return HORSE_EXIT_OK;
+        }
+        const horse_command *c = find(argv[2]);
+        if (!c || argc > 3) {
+            if (c)
+                fprintf(stderr, "horse help: one subcommand at a time\n\n");
+            else
+                fprintf(stderr, "horse help: unknown subcommand '%s'\n\n", argv[2]);
+            usage(stderr);
+            return HORSE_EXIT_BAD_INPUT;
+        }
+        c->usage(stdout);
+        return HORSE_EXIT_OK;
+    }
+    const horse_command *c = find(sub);
+    if (!c) {
+        fprintf(stderr, "horse: unknown %s '%s'\n\n", sub[0] == '-' ? "option" : "subcommand",
+                sub);
+        usage(stderr);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    return c->run(argc - 1, argv + 1);
+}

@@ -1,0 +1,417 @@
+/* `horse simulate`: one run of one gait file. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "commands.h"
+#include "gait_file.h"
+#include "horse.h"
+#include "run_csv.h"
+
+#define MAX_SETS 256
+
+void usage_simulate(FILE *f)
+{
+    fprintf(f,
+            "usage: horse simulate GAIT.ini [--time S] [--out RUN.csv] [--accuracy A]\n"
+            "                      [--integrator NAME] [--rate HZ]\n"
+            "                      [--set section.key=value]... [--json] [--quiet]\n"
+            "\n"
+            "Run the horse from the gait file's initial state for S seconds and print a\n"
+            "summary: status, reason, t_end, distance, mean_speed, steps, realizations,\n"
+            "events, wall time and realtime factor.\n"
+            "\n"
+            "  --time S            simulated time, s (default 10)\n"
+            "  --out RUN.csv       write one row per sample (columns below)\n"
+            "  --accuracy A        relative integrator accuracy (sets sim.accuracy)\n"
+            "  --integrator NAME   merson|rk3|feldberg|cpodes|fixed (sets sim.integrator)\n"
+            "  --rate HZ           samples per second (default 1000; sets sim.output_interval)\n"
+            "  --set S.K=V         override one gait-file key; repeatable, applied in order\n"
+            "                      after the file; --accuracy, --integrator, --rate after them\n"
+            "                      (`horse params` lists the keys)\n"
+            "  --json              print the summary as one JSON object\n"
+            "  --quiet             print no summary (errors still go to stderr)\n"
+            "  -h, --help          this text\n"
+            "\n"
+            "CSV: a header row, then one row per sample, SI units (s, m, m/s, rad, rad/s,\n"
+            "N, N m, J), \"%%.9g\": t, com_x, com_z, com_vx, com_vz, pitch, pitch_rate,\n"
+            "body_x, body_z, back_angle, neck_angle; for L in hind1 hind2 fore1 fore2:\n"
+            "L_contact, L_phase (0 swing, 1 retract, 2 hold, 3 stance), L_fx, L_fz,\n"
+            "L_angle, L_angle_vertical, L_length, L_foot_x, L_foot_z, L_hip_torque,\n"
+            "L_leg_force; then e_kinetic, e_gravity, e_elastic, work_actuators,\n"
+            "dissipated_ground, dissipated_stops, energy_balance.\n"
+            "The rows go to RUN.csv.tmp.PID and are renamed to RUN.csv when the run\n"
+            "completes or the horse falls (the CSV is then the record of the fall). On\n"
+            "bad input, a failure or an interrupt no RUN.csv is written (an existing one\n"
+            "is left as it was).\n"
+            "\n"
+            "exit status: 0 completed, 3 the horse fell, 2 bad input (command line, gait\n"
+            "file, config check), 1 any other failure (integrator, I/O), 130 interrupted\n"
+            "by SIGINT (143 SIGTERM).\n");
+}
+
+/* ------------------------------------------------------------ signals */
+
+static volatile sig_atomic_t stop_signal = 0;
+
+static void on_signal(int sig)
+{
+    stop_signal = sig;
+}
+
+static void install_handlers(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+/* ------------------------------------------------------------ options */
+
+typedef struct sim_args {
+    const char *gait;
+    const char *out;
+    const char *accuracy;
+    const char *integrator;
+    const char *sets[MAX_SETS];
+    int n_sets;
+    double t_end;
+    double rate;               /* Hz, 0: not given (config's output_interval) */
+    int json, quiet, help;
+} sim_args;
+
+static int bad_usage(const char *fmt, const char *what)
+{
+    fprintf(stderr, "horse simulate: ");
+    fprintf(stderr, fmt, what);
+    fprintf(stderr, "\n\n");
+    usage_simulate(stderr);
+    return HORSE_EXIT_BAD_INPUT;
+}
+
+/* A whole finite number in (0, max]. */
+static int positive_number(const char *s, double max, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || !isfinite(v) || v <= 0 || v > max)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+/* Takes "--name VALUE" or "--name=VALUE"; returns 1 and sets *value if argv[*i] is it. */
+static int option_value(int argc, char **argv, int *i, const char *name, const char **value,
+                        int *missing)
+{
+    size_t n = strlen(name);
+    const char *a = argv[*i];
+    if (strncmp(a, name, n) != 0)
+        return 0;
+    if (a[n] == '=') {
+        *value = a + n + 1;
+        return 1;
+    }
+    if (a[n] != '\0')
+        return 0;
+    if (*i + 1 >= argc) {
+        *missing = 1;
+        return 1;
+    }
+    *value = argv[++*i];
+    return 1;
+}
+
+static int parse_args(int argc, char **argv, sim_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->t_end = 10.0;
+    int only_positional = 0;
+
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *v = NULL;
+        int missing = 0;
+        if (only_positional || arg[0] != '-' || strcmp(arg, "-") == 0) {
+            if (a->gait)
+                return bad_usage("one gait file only (extra argument '%s')", arg);
+            a->gait = arg;
+            continue;
+        }
+        if (strcmp(arg, "--") == 0) {
+            only_positional = 1;
+        } else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+            a->help = 1;
+        } else if (strcmp(arg, "--json") == 0) {
+            a->json = 1;
+        } else if (strcmp(arg, "--quiet") == 0) {
+            a->quiet = 1;
+        } else if (option_value(argc, argv, &i, "--time", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!positive_number(v, 1e6, &a->t_end))
+                return bad_usage("--time: '%s' is not a time in (0, 1e6] s", v);
+        } else if (option_value(argc, argv, &i, "--rate", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!positive_number(v, 1e6, &a->rate))
+                return bad_usage("--rate: '%s' is not a rate in (0, 1e6] Hz", v);
+        } else if (option_value(argc, argv, &i, "--out", &v, &missing)) {
+            if (missing || !v[0])
+                return bad_usage("%s needs a file name", arg);
+            a->out = v;
+        } else if (option_value(argc, argv, &i, "--accuracy", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            a->accuracy = v;
+        } else if (option_value(argc, argv, &i, "--integrator", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            a->integrator = v;
+        } else if (option_value(argc, argv, &i, "--set", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs section.key=value", arg);
+            if (a->n_sets == MAX_SETS)
+                return bad_usage("more than %s --set options", "256");
+            a->sets[a->n_sets++] = v;
+        } else {
+            return bad_usage("unknown option '%s'", arg);
+        }
+    }
+    if (!a->help && !a->gait)
+        return bad_usage("%s", "no gait file given");
+    return HORSE_EXIT_OK;
+}
+
+/* An option that stands for one key: same checks and messages as the file. */
+static int apply_option(horse_config *c, const char *option, const char *section,
+                        const char *key, const char *value)
+{
+    const gait_param *p = gait_param_find(section, key);
+    char why[300];
+    if (!p || gait_param_parse(p, c, value, why, sizeof why) != GAIT_OK) {
+        fprintf(stderr, "horse simulate: %s: [%s] %s: %s\n", option, section, key,
+                p ? why : "unknown key");
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------- output */
+
+typedef struct sample_ctx {
+    run_csv *csv;
+    int write_errno;           /* non-zero: a CSV write failed, the run was stopped */
+} sample_ctx;
+
+static int on_sample(const horse_sample *s, void *user)
+{
+    sample_ctx *x = user;
+    if (stop_signal)
+        return 1;
+    if (x->csv && run_csv_write(x->csv, s) != 0) {
+        x->write_errno = errno ? errno : EIO;
+        return 1;
+    }
+    return 0;
+}
+
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            fprintf(f, "\\%c", ch);
+        else if (ch == '\n')
+            fputs("\\n", f);
+        else if (ch < 0x20)
+            fprintf(f, "\\u%04x", ch);
+        else
+            fputc(ch, f);
+    }
+    fputc('"', f);
+}
+
+static void json_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.9g", v);
+    else
+        fputs("null", f);
+}
+
+typedef struct summary {
+    const horse_result *r;
+    const char *status;
+    const char *reason;
+    double wall;               /* s */
+    const char *csv;           /* NULL: none written */
+    long rows;
+    int exit_status;
+} summary;
+
+static void print_summary(FILE *f, const summary *s, int json)
+{
+    const horse_result *r = s->r;
+    double factor = s->wall > 0 ? r->t_end / s->wall : NAN;
+    if (json) {
+        fputs("{\"status\": ", f);
+        json_string(f, s->status);
+        fputs(", \"reason\": ", f);
+        json_string(f, s->reason);
+        fputs(", \"t_end\": ", f);
+        json_number(f, r->t_end);
+        fputs(", \"distance\": ", f);
+        json_number(f, r->distance);
+        fputs(", \"mean_speed\": ", f);
+        json_number(f, r->mean_speed);
+        fprintf(f, ", \"steps\": %ld, \"realizations\": %ld, \"events\": %ld", r->steps,
+                r->realizations, r->events);
+        fputs(", \"wall_time\": ", f);
+        json_number(f, s->wall);
+        fputs(", \"realtime_factor\": ", f);
+        json_number(f, factor);
+        fputs(", \"csv\": ", f);
+        if (s->csv)
+            json_string(f, s->csv);
+        else
+            fputs("null", f);
+        fprintf(f, ", \"rows\": %ld, \"exit_status\": %d}\n", s->rows, s->exit_status);
+        return;
+    }
+    fprintf(f, "status:          %s\n", s->status);
+    fprintf(f, "reason:          %s\n", s->reason[0] ? s->reason : "-");
+    fprintf(f, "t_end:           %.6g s\n", r->t_end);
+    fprintf(f, "distance:        %.6g m\n", r->distance);
+    fprintf(f, "mean_speed:      %.6g m/s\n", r->mean_speed);
+    fprintf(f, "steps:           %ld\n", r->steps);
+    fprintf(f, "realizations:    %ld\n", r->realizations);
+    fprintf(f, "events:          %ld\n", r->events);
+    fprintf(f, "wall_time:       %.3f s\n", s->wall);
+    fprintf(f, "realtime_factor: %.3g\n", factor);
+    if (s->csv)
+        fprintf(f, "csv:             %s (%ld rows)\n", s->csv, s->rows);
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---------------------------------------------------------------- run */
+
+int cmd_simulate(int argc, char **argv)
+{
+    sim_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != HORSE_EXIT_OK)
+        return rc;
+    if (a.help) {
+        usage_simulate(stdout);
+        return HORSE_EXIT_OK;
+    }
+
+    char err[1024];
+    horse_config cfg;
+    if (gait_file_read(a.gait, &cfg, err, sizeof err) != GAIT_OK) {
+        fprintf(stderr, "horse simulate: %s\n", err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    for (int i = 0; i < a.n_sets; i++) {
+        if (gait_file_set(&cfg, a.sets[i], err, sizeof err) != GAIT_OK) {
+            fprintf(stderr, "horse simulate: %s\n", err);
+            return HORSE_EXIT_BAD_INPUT;
+        }
+    }
+    if (a.integrator && apply_option(&cfg, "--integrator", "sim", "integrator", a.integrator))
+        return HORSE_EXIT_BAD_INPUT;
+    if (a.accuracy && apply_option(&cfg, "--accuracy", "sim", "accuracy", a.accuracy))
+        return HORSE_EXIT_BAD_INPUT;
+    if (a.rate > 0)
+        cfg.sim.output_interval = 1.0 / a.rate;
+    if (horse_config_check(&cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "horse simulate: %s: %s\n", a.gait, err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+
+    install_handlers();
+
+    sample_ctx ctx = { NULL, 0 };
+    if (a.out) {
+        ctx.csv = run_csv_open(a.out, err, sizeof err);
+        if (!ctx.csv) {
+            fprintf(stderr, "horse simulate: %s\n", err);
+            return HORSE_EXIT_FAILURE;
+        }
+    }
+
+    horse_sim *sim = horse_sim_create(&cfg, err, sizeof err);
+    if (!sim) {
+        fprintf(stderr, "horse simulate: cannot build the model: %s\n", err);
+        run_csv_abort(ctx.csv);
+        return HORSE_EXIT_FAILURE;
+    }
+
+    horse_result res;
+    memset(&res, 0, sizeof res);
+    double t0 = now();
+    int run_rc = stop_signal ? 0 : horse_sim_run(sim, a.t_end, on_sample, NULL, &ctx, &res);
+    double wall = now() - t0;
+    horse_sim_destroy(sim);
+
+    summary s = { &res, horse_status_name(res.status), res.reason, wall, NULL, 0, 0 };
+    if (stop_signal) {
+        s.status = "interrupted";
+        s.reason = stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+        s.exit_status = 128 + stop_signal;
+    } else if (ctx.write_errno) {
+        snprintf(err, sizeof err, "%s: write failed: %s", a.out, strerror(ctx.write_errno));
+        s.reason = err;
+        s.exit_status = HORSE_EXIT_FAILURE;
+    } else if (res.status == HORSE_COMPLETED) {
+        s.exit_status = HORSE_EXIT_OK;
+    } else if (res.status == HORSE_FELL) {
+        s.exit_status = HORSE_EXIT_FELL;
+    } else {
+        if (!res.reason[0]) {
+            snprintf(res.reason, sizeof res.reason, "horse_sim_run returned %d", run_rc);
+        }
+        s.exit_status = HORSE_EXIT_FAILURE;
+    }
+
+    /* The CSV is kept for a completed run and for a fall, and only then. */
+    if (ctx.csv) {
+        long rows = run_csv_rows(ctx.csv);
+        if (s.exit_status == HORSE_EXIT_OK || s.exit_status == HORSE_EXIT_FELL) {
+            if (run_csv_commit(ctx.csv, err, sizeof err) != 0) {
+                fprintf(stderr, "horse simulate: %s\n", err);
+                s.reason = "the CSV could not be written";
+                s.exit_status = HORSE_EXIT_FAILURE;
+            } else {
+                s.csv = a.out;
+                s.rows = rows;
+            }
+        } else {
+            run_csv_abort(ctx.csv);
+        }
+        ctx.csv = NULL;
+    }
+
+    if (s.exit_status == HORSE_EXIT_FAILURE)
+        fprintf(stderr, "horse simulate: %s\n", s.reason[0] ? s.reason : "failed");
+    if (!a.quiet)
+        print_summary(stdout, &s, a.json);
+    fflush(stdout);
+    return s.exit_status;
+}

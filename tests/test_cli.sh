@@ -1,0 +1,142 @@
+#!/usr/bin/env bash
+# Command-line checks of the horse binary: exit statuses, messages, outputs.
+# usage: tests/test_cli.sh PATH/TO/horse
+# Ends with a line "N passed, M failed"; exit status 0 only if M is 0.
+set -u
+
+horse=${1:?usage: test_cli.sh PATH/TO/horse}
+here=$(cd "$(dirname "$0")" && pwd)
+example="$here/../experiments/gaits/example-5.2.ini"
+work=$(mktemp -d "${TMPDIR:-/tmp}/test_cli.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAILED: $*" >&2; }
+
+# run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; keeps stdout/stderr in $work/out, $work/err
+run() {
+    local want=$1 what=$2
+    shift 3
+    "$horse" "$@" >"$work/out" 2>"$work/err"
+    local got=$?
+    if [ "$got" -eq "$want" ]; then
+        pass
+    else
+        fail "$what: exit $got, expected $want (horse $*)"
+        sed 's/^/    stderr: /' "$work/err" >&2
+    fi
+}
+
+contains() { # FILE TEXT DESCRIPTION
+    if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $(basename "$1")"; fi
+}
+
+# --- usage errors
+run 2 "no arguments" --
+contains "$work/err" "usage: horse" "no arguments prints usage"
+run 2 "unknown subcommand" -- gallop-please
+contains "$work/err" "unknown subcommand" "unknown subcommand message"
+run 2 "unknown top-level option" -- --frobnicate
+run 2 "unknown simulate option" -- simulate "$example" --frobnicate
+contains "$work/err" "--frobnicate" "unknown option named"
+contains "$work/err" "usage: horse simulate" "unknown option prints usage"
+run 2 "unknown params option" -- params --frobnicate
+run 2 "simulate without a gait file" -- simulate
+run 2 "bad --time" -- simulate "$example" --time abc
+run 2 "bad --rate" -- simulate "$example" --rate 0
+run 2 "bad --integrator" -- simulate "$example" --integrator rk4
+contains "$work/err" "merson" "bad --integrator lists the names"
+run 2 "bad --accuracy" -- simulate "$example" --accuracy 2
+run 2 "bad --set" -- simulate "$example" --set gait.speed=fast
+contains "$work/err" "speed" "bad --set names the key"
+run 2 "help for an unknown subcommand" -- help gallop-please
+
+# --- help
+run 0 "--help" -- --help
+contains "$work/out" "simulate" "--help lists simulate"
+run 0 "help" -- help
+for sub in simulate params; do
+    run 0 "$sub --help" -- "$sub" --help
+    contains "$work/out" "usage: horse $sub" "$sub --help"
+    run 0 "help $sub" -- help "$sub"
+    contains "$work/out" "usage: horse $sub" "help $sub"
+done
+
+# --- params
+run 0 "params" -- params
+contains "$work/out" "gait.v_target_hind" "params lists gait keys"
+contains "$work/out" "sim.integrator" "params lists sim keys"
+run 0 "params --markdown" -- params --markdown
+contains "$work/out" "| \`controller.gv_hind\` |" "markdown table row"
+
+# --- bad gait files: exit 2, message names the problem, no output written
+run 2 "missing gait file" -- simulate "$work/no-such.ini" --out "$work/missing.csv"
+contains "$work/err" "no-such.ini" "missing file named"
+if ls "$work"/missing.csv* >/dev/null 2>&1; then fail "missing gait file created output"; else pass; fi
+
+sed 's/^v_target_fore.*/v_target_fore = 4.5x/' "$example" >"$work/bad.ini"
+run 2 "malformed gait" -- simulate "$work/bad.ini" --out "$work/bad.csv"
+contains "$work/err" "v_target_fore" "malformed gait names the key"
+contains "$work/err" "bad.ini:" "malformed gait names the file"
+if ls "$work"/bad.csv* >/dev/null 2>&1; then fail "malformed gait created output"; else pass; fi
+
+grep -v '^fore2_angle' "$example" >"$work/missing-key.ini"
+run 2 "gait without a required key" -- simulate "$work/missing-key.ini"
+contains "$work/err" "fore2_angle" "missing key named"
+
+printf '[gait]\nspeed = 5\n[wings]\nspan = 2\n' >"$work/section.ini"
+run 2 "unknown section" -- simulate "$work/section.ini"
+contains "$work/err" "[wings]" "unknown section named"
+
+# --- a short run of the example
+"$horse" simulate "$example" --time 0.2 --out "$work/X.csv" >"$work/out" 2>"$work/err"
+status=$?
+if [ "$status" -eq 0 ] || [ "$status" -eq 3 ]; then pass; else
+    fail "short simulate: exit $status, expected 0 or 3"
+    sed 's/^/    stderr: /' "$work/err" >&2
+fi
+contains "$work/out" "status:" "summary printed"
+contains "$work/out" "realtime_factor:" "summary has the realtime factor"
+if ls "$work"/X.csv.tmp* >/dev/null 2>&1; then fail "temporary CSV left behind"; else pass; fi
+if [ "$status" -eq 0 ]; then
+    if [ -f "$work/X.csv" ]; then pass; else fail "no X.csv after a completed run"; fi
+    header=$(head -n 1 "$work/X.csv" 2>/dev/null)
+    required="t com_x com_z com_vx com_vz pitch pitch_rate body_x body_z back_angle neck_angle"
+    for l in hind1 hind2 fore1 fore2; do
+        for c in contact phase fx fz angle angle_vertical length foot_x foot_z hip_torque leg_force; do
+            required="$required ${l}_$c"
+        done
+    done
+    required="$required e_kinetic e_gravity e_elastic work_actuators dissipated_ground"
+    required="$required dissipated_stops energy_balance"
+    missing=""
+    for col in $required; do
+        case ",$header," in *",$col,"*) ;; *) missing="$missing $col" ;; esac
+    done
+    if [ -z "$missing" ]; then pass; else fail "CSV header lacks:$missing"; fi
+    ncols=$(echo "$header" | tr ',' '\n' | wc -l)
+    if [ "$ncols" -eq 62 ]; then pass; else fail "CSV header has $ncols columns, expected 62"; fi
+    rows=$(($(wc -l <"$work/X.csv") - 1))
+    # 1000 Hz over 0.2 s, the first sample at t = 0
+    if [ "$rows" -ge 200 ] && [ "$rows" -le 202 ]; then pass; else fail "CSV has $rows rows"; fi
+    badrow=$(awk -F, -v n="$ncols" 'NR > 1 && NF != n { print NR; exit }' "$work/X.csv")
+    if [ -z "$badrow" ]; then pass; else fail "CSV row $badrow has the wrong number of fields"; fi
+fi
+
+# --json: one object with the summary's fields
+"$horse" simulate "$example" --time 0.05 --json >"$work/out" 2>"$work/err"
+status=$?
+if [ "$status" -eq 0 ] || [ "$status" -eq 3 ]; then pass; else fail "--json run: exit $status"; fi
+for key in status reason t_end distance mean_speed steps realizations events wall_time realtime_factor; do
+    contains "$work/out" "\"$key\":" "--json has $key"
+done
+if [ "$(wc -l <"$work/out")" -eq 1 ]; then pass; else fail "--json is not one line"; fi
+
+# --quiet: nothing on stdout
+"$horse" simulate "$example" --time 0.02 --quiet >"$work/out" 2>"$work/err"
+if [ ! -s "$work/out" ]; then pass; else fail "--quiet printed on stdout"; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
