@@ -24,7 +24,8 @@ static const char *const limb_columns[] = {
 
 int run_csv_header(FILE *f)
 {
-    fputs("t,com_x,com_z,com_vx,com_vz,pitch,pitch_rate,body_x,body_z,back_angle,neck_angle", f);
+    fputs("t,com_x,com_z,com_vx,com_vz,pitch,pitch_rate,body_x,body_z,back_angle,neck_angle,"
+          "ground_k", f);
     for (int l = 0; l < LIMB_COUNT; l++)
         for (size_t k = 0; k < sizeof limb_columns / sizeof limb_columns[0]; k++)
             fprintf(f, ",%s_%s", limb_names[l], limb_columns[k]);
@@ -35,9 +36,9 @@ int run_csv_header(FILE *f)
 
 int run_csv_row(FILE *f, const horse_sample *s)
 {
-    fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s->t, s->com_x,
+    fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s->t, s->com_x,
             s->com_z, s->com_vx, s->com_vz, s->pitch, s->pitch_rate, s->body_x, s->body_z,
-            s->back_angle, s->neck_angle);
+            s->back_angle, s->neck_angle, s->ground_k);
     for (int l = 0; l < LIMB_COUNT; l++)
         fprintf(f, ",%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s->contact[l],
                 s->phase[l], s->fx[l], s->fz[l], s->angle[l], s->angle_vertical[l],

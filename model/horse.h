@@ -104,6 +104,7 @@ typedef struct horse_sample {
     double pitch, pitch_rate;                   /* rad, rad/s: body segment, + nose up (never sensed) */
     double body_x, body_z;                      /* m, back pin */
     double back_angle, neck_angle;              /* rad */
+    double ground_k;                            /* N/m, vertical ground stiffness now */
     int contact[LIMB_COUNT];                    /* raw foot contact */
     int phase[LIMB_COUNT];                      /* enum horse_limb_phase */
     double fx[LIMB_COUNT], fz[LIMB_COUNT];      /* N, ground force on the foot */

@@ -526,6 +526,7 @@ static void fill_sample(const horse_sim *h, const State &s, double e0, horse_sam
     o->body_z = h->body->getOneQ(s, 2);
     o->back_angle = h->rump->getOneQ(s, 0);
     o->neck_angle = h->head->getOneQ(s, 0);
+    o->ground_k = h->cfg.ground.k_z * d.k_scale;
     const Vector &z = s.getZ();
     o->work_actuators = 0;
     for (int i = 0; i < LIMB_COUNT; i++) {

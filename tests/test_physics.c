@@ -207,8 +207,56 @@ static void test_convergence(void)
     CHECK(e_fixed < 1e-3, "fixed 0.4 ms step is %.3g m from the reference", e_fixed);
 }
 
+/* The disturbance of Fig. 7: the ground softens at the first moment after
+ * change_time with every foot in the air, and stays soft. */
+typedef struct {
+    double t_change, change_time;
+    int airborne_at_change, reverted;
+    horse_sample prev;
+    int have_prev;
+} change_log;
+
+static int watch_change(const horse_sample *s, void *user)
+{
+    change_log *l = user;
+    if (l->have_prev && l->prev.ground_k != s->ground_k) {
+        if (l->t_change >= 0)
+            l->reverted = 1;
+        l->t_change = s->t;
+        int air_prev = 1, air_now = 1;
+        for (int i = 0; i < LIMB_COUNT; i++) {
+            air_prev = air_prev && !l->prev.contact[i];
+            air_now = air_now && !s->contact[i];
+        }
+        l->airborne_at_change = air_prev || air_now;
+    }
+    l->prev = *s;
+    l->have_prev = 1;
+    return 0;
+}
+
+static void test_ground_change(void)
+{
+    horse_config c;
+    horse_default_config(&c);
+    c.ground.change_time = 1.0;
+    c.ground.k_after = 698e3;
+    change_log l = {.t_change = -1, .change_time = 1.0};
+    char err[256];
+    horse_sim *h = horse_sim_create(&c, err, sizeof err);
+    horse_result r;
+    horse_sim_run(h, 2.0, watch_change, NULL, &l, &r);
+    horse_sim_destroy(h);
+    CHECK(r.t_end > 1.6, "the run ended at %.3f s: %s", r.t_end, r.reason);
+    CHECK(l.t_change >= 1.0 && l.t_change < 1.5, "stiffness changed at %.4f s", l.t_change);
+    CHECK(l.airborne_at_change, "the change at %.4f s was not in an aerial phase", l.t_change);
+    CHECK(!l.reverted, "the stiffness changed twice");
+    CHECK_NEAR(l.prev.ground_k, 698e3, 1e-6, "ground stiffness after the change (N/m)");
+}
+
 int main(void)
 {
+    test_ground_change();
     test_mass_table();
     test_passive_tumble();
     test_energy_balance();
