@@ -26,6 +26,8 @@ endif()
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+find_package(Threads REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 
 function(horse_warnings target)
     target_compile_options(${target} PRIVATE -Wall -Wextra)
@@ -55,9 +57,13 @@ add_library(horse_experiments STATIC
     experiments/run_csv.c
     experiments/simulate.c
     experiments/bench.c
-    experiments/params.c)
+    experiments/params.c
+    experiments/search.c
+    experiments/strides.c
+    experiments/stability.c
+    experiments/check.c)
 target_include_directories(horse_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments)
-target_link_libraries(horse_experiments PUBLIC horse_model PkgConfig::INIH m)
+target_link_libraries(horse_experiments PUBLIC horse_model PkgConfig::INIH PkgConfig::GSL Threads::Threads m)
 horse_warnings(horse_experiments)
 
 add_executable(horse experiments/horse.c)
@@ -81,6 +87,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_controller.c)
 endif()
 
 horse_c_test(test_gait_file tests/test_gait_file.c "unit;experiments" 60 horse_experiments)
+horse_c_test(test_stability tests/test_stability.c "unit;experiments" 60 horse_experiments)
 set_tests_properties(test_gait_file PROPERTIES
     ENVIRONMENT "HORSE_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -11,6 +11,7 @@ enum horse_exit {
     HORSE_EXIT_FAILURE = 1,      /* internal failure: integrator, I/O */
     HORSE_EXIT_BAD_INPUT = 2,    /* bad command line or gait file */
     HORSE_EXIT_FELL = 3,         /* simulate: the horse fell */
+    HORSE_EXIT_UNSTABLE = 4,     /* check: ran, but not a stable limit cycle */
     HORSE_EXIT_INTERRUPTED = 130 /* SIGINT (SIGTERM: 143) */
 };
 
@@ -29,5 +30,11 @@ void usage_bench(FILE *f);
 
 int cmd_params(int argc, char **argv);
 void usage_params(FILE *f);
+
+int cmd_search(int argc, char **argv);
+void usage_search(FILE *f);
+
+int cmd_check(int argc, char **argv);
+void usage_check(FILE *f);
 
 #endif

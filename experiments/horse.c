@@ -9,6 +9,8 @@ static const horse_command commands[] = {
     { "simulate", "run one gait file, write a CSV record and a summary", cmd_simulate, usage_simulate },
     { "bench", "time a gallop on this machine (realtime factor, cost per evaluation)", cmd_bench, usage_bench },
     { "params", "list every gait-file key with default, unit, range", cmd_params, usage_params },
+    { "search", "genetic search for the gait parameters of a clean gallop at one speed", cmd_search, usage_search },
+    { "check", "test a gait for a stable limit cycle (the paper's 20-cycle trend test)", cmd_check, usage_check },
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 
@@ -26,7 +28,7 @@ static void usage(FILE *f)
     fprintf(f,
             "\n"
             "exit status: 0 success, 1 failure, 2 bad input (command line, gait file),\n"
-            "3 the horse fell (simulate), 130 interrupted\n");
+            "3 the horse fell (simulate, check), 4 not stable (check), 130 interrupted\n");
 }
 
 static const horse_command *find(const char *name)

@@ -51,6 +51,13 @@ typedef struct stride_log {
     double t_retract_abs[LIMB_COUNT];
     double work_hip_start[LIMB_COUNT];
     double last_work_hip[LIMB_COUNT];
+    /* Internal, added by strides.c: the latest sample (carried to event times),
+     * contact and aerial bookkeeping, and whether each limb's latest
+     * retraction is still waiting for its touchdown. */
+    double last_x, last_vx, last_z, last_vz, last_pitch, last_pitch_rate;
+    double t_contact_abs[LIMB_COUNT];   /* s, the foot's touchdown (or the cycle start) */
+    double t_aerial_abs;                /* s, start of the current aerial phase */
+    int retract_pending[LIMB_COUNT];
 } stride_log;
 
 void stride_log_init(stride_log *log, double body_weight);
