@@ -50,7 +50,7 @@ figures: all
 	fi
 
 bench: all
-	$(BUILD)/horse bench
+	$(BUILD)/horse bench --json-out $(BUILD)/bench.json
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN)
