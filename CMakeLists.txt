@@ -95,6 +95,10 @@ add_test(NAME test_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:horse>)
 set_tests_properties(test_cli PROPERTIES LABELS "cli" TIMEOUT 300)
 
+add_test(NAME test_search
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_search.sh $<TARGET_FILE:horse>)
+set_tests_properties(test_search PROPERTIES LABELS "cli;search" TIMEOUT 120)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_physics.c)
     horse_c_test(test_physics tests/test_physics.c "physics;model" 900 horse_experiments)
 endif()

@@ -8,7 +8,7 @@ JOBS       ?= 2
 DEBIAN_PACKAGES := libsimbody-dev libsuitesparse-dev gnuplot-nox libinih-dev \
                    libgsl-dev liblapacke-dev cmake g++ pkg-config
 
-.PHONY: all deps test asan figures bench clean
+.PHONY: all deps test asan figures bench gaits clean
 
 all: deps
 	cmake -S . -B $(BUILD)
@@ -51,6 +51,11 @@ figures: all
 
 bench: all
 	$(BUILD)/horse bench --json-out $(BUILD)/bench.json
+
+# The gait search at every speed of the paper (hours; resumable: rerun it to
+# continue). Never part of test or figures. See docs/search.md.
+gaits: all
+	HORSE=$(BUILD)/horse bash experiments/gaits.sh
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN)

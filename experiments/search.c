@@ -32,7 +32,7 @@
 /* Fitness. */
 #define TRANSIENT 2.0            /* s, strides that start earlier are not scored */
 #define SPEED_TOLERANCE 0.02     /* relative speed error that costs nothing */
-#define SPEED_PENALTY 50.0       /* fitness lost per unit relative speed error beyond it */
+#define SPEED_PENALTY 10.0       /* w = 1 / (1 + this * (error - tolerance)) */
 #define EVAL_OUTPUT_INTERVAL 0.004 /* s, sample spacing while scoring */
 #define FITNESS_INVALID (-1000.0)  /* a candidate the model refuses (config check) */
 
@@ -88,19 +88,21 @@ void usage_search(FILE *f)
             "\n"
             "Default genes (the paper's six per-speed unknowns):\n"
             "  gait.hind1_angle, hind2_angle, fore1_angle, fore2_angle   [-0.3, 0.9] rad\n"
-            "  gait.v_target_hind   [U - 0.5, U + 1.5] m/s\n"
+            "  gait.v_target_hind   [U - 0.5, U + 2.5] m/s\n"
             "  gait.v_target_fore   [U - 2.0, U + 0.5] m/s   (both clipped to [0, 20])\n"
             "\n"
             "Fitness of a candidate, run for S seconds (stopped at a fall), sampled every\n"
             "4 ms:\n"
-            "  fitness = C + T / S - 50 * max(0, |v - U| / U - 0.02)\n"
+            "  fitness = (C + T / S) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
             "  C  clean strides (each limb one touchdown, from retraction, in gallop\n"
             "     order) that start at t >= 2 s\n"
             "  T  time survived (S if it did not fall)\n"
             "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
             "     whole run if it ended before 2.5 s)\n"
-            "A clean stride is worth 1, a whole run without a fall 1, and each 1 %% of\n"
-            "speed error beyond 2 %% costs 0.5. With S <= 2 only survival and speed count.\n"
+            "A clean stride is worth 1 and a run without a fall 1; a speed error beyond\n"
+            "2 %% scales the sum down (12 %%: by half). It is a factor, not a subtracted\n"
+            "penalty, so that a candidate gains nothing by falling before its speed has\n"
+            "drifted. With S <= 2 only survival and speed count.\n"
             "\n"
             "GA: generation 1 is uniform in the ranges (candidate 1 is the base's genes,\n"
             "clipped, its target velocities shifted by U - base speed); then the 2 best are\n"
@@ -363,8 +365,8 @@ static int evaluate(const search *s, const double *x, eval_result *out)
         v = (ctx.xl - ctx.x2) / (ctx.tl - ctx.t2);
     double survival = clip(r.t_end / s->eval_time, 0.0, 1.0);
     double err_rel = fabs(v - s->speed) / s->speed;
-    double penalty = SPEED_PENALTY * fmax(0.0, err_rel - SPEED_TOLERANCE);
-    double f = clean + survival - penalty;
+    double w = 1.0 / (1.0 + SPEED_PENALTY * fmax(0.0, err_rel - SPEED_TOLERANCE));
+    double f = (clean + survival) * w;
     if (!isfinite(f))
         f = FITNESS_INVALID;
     out->fitness = f;
@@ -1069,7 +1071,7 @@ static int default_genes(search *s)
     for (int k = 0; k < 4; k++)
         if (add_gene(s, "gait", angles[k], -0.3, 0.9, err, sizeof err))
             return 1;
-    if (add_gene(s, "gait", "v_target_hind", fmax(0.0, U - 0.5), fmin(20.0, U + 1.5), err,
+    if (add_gene(s, "gait", "v_target_hind", fmax(0.0, U - 0.5), fmin(20.0, U + 2.5), err,
                  sizeof err))
         return 1;
     if (add_gene(s, "gait", "v_target_fore", fmax(0.0, U - 2.0), fmin(20.0, U + 0.5), err,
@@ -1237,11 +1239,11 @@ static void add_trend(text *t, const char *name, const trend *tr)
 }
 
 static void fitness_terms(const search *s, const eval_result *e, double *survival,
-                          double *err_rel, double *penalty)
+                          double *err_rel, double *weight)
 {
     *survival = clip(e->t_end / s->eval_time, 0.0, 1.0);
     *err_rel = fabs(e->speed - s->speed) / s->speed;
-    *penalty = SPEED_PENALTY * fmax(0.0, *err_rel - SPEED_TOLERANCE);
+    *weight = 1.0 / (1.0 + SPEED_PENALTY * fmax(0.0, *err_rel - SPEED_TOLERANCE));
 }
 
 static void build_comment(text *t, const search *s, const search_args *a, int argc, char **argv,
@@ -1257,12 +1259,12 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
     text_add(t, "\nreproduce: ");
     reproduce_command(t, s, a);
     text_add(t, "\nbase: %s\n", a->base ? a->base : "the model's defaults");
-    double surv, err_rel, pen;
-    fitness_terms(s, e, &surv, &err_rel, &pen);
+    double surv, err_rel, w;
+    fitness_terms(s, e, &surv, &err_rel, &w);
     text_add(t,
-             "fitness %.6g = %d clean strides after %g s + survival %.4f - speed penalty %.4f\n"
+             "fitness %.6g = (%d clean strides after %g s + survival %.4f) x speed weight %.4f\n"
              "  (mean speed %.4f m/s, error %.2f %%)\n",
-             e->fitness, e->clean, TRANSIENT, surv, pen, e->speed, 100.0 * err_rel);
+             e->fitness, e->clean, TRANSIENT, surv, w, e->speed, 100.0 * err_rel);
     text_add(t, "genes:\n");
     for (int k = 0; k < s->n_genes; k++) {
         char lo[64], hi[64];
@@ -1280,7 +1282,9 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
         return;
     }
     const stability_report *r = &st->rep;
-    text_add(t, "%s\n", r->stable ? "STABLE" : "NOT STABLE");
+    text_add(t, "%s%s\n", r->stable ? "STABLE" : "NOT STABLE",
+             r->clean_cycles == r->n_cycles ? ", every stride clean"
+                                            : " by the trends; NOT every stride is clean");
     text_add(t, "  strides %d..%d, %d of %d clean, mean speed %.4f m/s, %.4f Hz, %.4f m a stride\n",
              r->first, r->first + r->n_cycles - 1, r->clean_cycles, r->n_cycles, r->mean_speed,
              r->stride_frequency, r->mean_length);
@@ -1531,13 +1535,20 @@ int cmd_search(int argc, char **argv)
     free(comment.buf);
 
     if (!a.quiet) {
-        char v[64];
+        char v[64], stab[64];
         shortest(s.speed, v, sizeof v);
+        if (st.assessed)
+            snprintf(stab, sizeof stab, "%s (%d/%d strides clean)",
+                     st.rep.stable && st.rep.clean_cycles == st.rep.n_cycles ? "stable"
+                                                                             : "not stable",
+                     st.rep.clean_cycles, st.rep.n_cycles);
+        else
+            snprintf(stab, sizeof stab, "not assessed");
         printf("search %s m/s: %d generations x %d, best fitness %.4f (%d clean strides, "
                "%.4f m/s), stability %s; %ld evaluations in %.1f s (%.3f eval/s, threads %d)"
                " -> %s\n",
                v, s.generations, s.population, res[b].fitness, res[b].clean, res[b].speed,
-               st.assessed ? (st.rep.stable ? "stable" : "not stable") : "not assessed",
+               stab,
                pr.evals, ga_wall, ga_wall > 0 ? pr.evals / ga_wall : 0.0, threads, a.out);
         fflush(stdout);
     }

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# The gait search at every galloping speed of the paper (section 2.4.3):
+# experiments/gaits/gallop-U.ini for U = 5.0 ... 7.8 m/s. `make gaits` runs it.
+#
+# The slowest speed comes first and also searches the parameters the paper
+# holds fixed across speeds (back and neck targets, the eq. 2 gains G_v, the
+# stance leg stiffnesses within the paper's ranges). Every later speed
+# searches only the six per-speed unknowns, with --base the result of the
+# speed before it: the fixed parameters are copied unchanged down the chain,
+# and the neighbouring gait seeds one candidate of the first generation.
+#
+# Long (hours). Resumable: a speed whose gait file exists is skipped, and a
+# search with a checkpoint continues from it (--resume); rerun after an
+# interrupt. Settings from the environment (defaults in brackets):
+#   HORSE [build/horse], SEED [1], THREADS [all cores], EVAL_TIME [14],
+#   POPULATION [24], GENERATIONS [16]           every speed but the first,
+#   FIRST_POPULATION [40], FIRST_GENERATIONS [30]  the first speed.
+# EVAL_TIME 14 s covers the 5 s transient and the 20 cycles of `horse check`.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+horse=${HORSE:-$root/build/horse}
+case $horse in /*) ;; *) horse=$PWD/$horse ;; esac
+# Relative paths, so the gait files' comments do not name this checkout.
+cd "$root"
+dir=experiments/gaits
+speeds=(5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8)
+
+seed=${SEED:-1}
+eval_time=${EVAL_TIME:-14}
+population=${POPULATION:-24}
+generations=${GENERATIONS:-16}
+first_population=${FIRST_POPULATION:-40}
+first_generations=${FIRST_GENERATIONS:-30}
+threads=()
+[ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
+
+# Fixed across speeds, settled at the slowest one (ranges: docs/search.md).
+fixed_genes=(
+    --gene controller.back_target=0.0:0.5
+    --gene controller.neck_target=-0.1:0.5
+    --gene controller.gv_hind=20:600
+    --gene controller.gv_fore=100:1500
+    --gene controller.k_leg_hind=7000:15000
+    --gene controller.k_leg_fore=15000:30000
+    --gene controller.retract_stop_angle=-0.8:-0.1
+    --gene controller.hind1_extend_angle=-0.2:0.5
+)
+
+if [ ! -x "$horse" ]; then
+    echo "gaits: $horse is not built (run make)" >&2
+    exit 1
+fi
+mkdir -p "$dir"
+
+previous=""
+for u in "${speeds[@]}"; do
+    out=$dir/gallop-$u.ini
+    if [ -z "$previous" ]; then
+        args=(--population "$first_population" --generations "$first_generations" "${fixed_genes[@]}")
+    else
+        args=(--population "$population" --generations "$generations" --base "$previous")
+    fi
+    if [ -f "$out" ]; then
+        echo "gaits: $u m/s: $out exists, skipped"
+    else
+        resume=()
+        [ -f "$out.ckpt" ] && resume=(--resume)
+        echo "gaits: $u m/s -> $out${resume:+ (resuming)}"
+        status=0
+        "$horse" search --speed "$u" --out "$out" --seed "$seed" --eval-time "$eval_time" \
+            "${args[@]}" "${threads[@]}" "${resume[@]}" || status=$?
+        if [ "$status" -ne 0 ]; then
+            echo "gaits: the search at $u m/s stopped (exit $status); rerun to continue" >&2
+            exit "$status"
+        fi
+    fi
+    previous=$out
+done
+echo "gaits: every speed done; the stability result of each is in its file's comments"
