@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Every committed gait of the gait table (experiments/gaits/gallop-U.ini):
+# passes `horse check` (20 clean cycles, no trend: the paper's footnote 5),
+# gallops in the transverse order, has the hind target velocity above its
+# speed and the fore target below it (section 4.3), reaches its speed within
+# 2 %, and keeps galloping for 60 s. One `check` run and one 60 s run a gait.
+# Usage: test_gaits.sh HORSE_BINARY GAIT_DIR
+set -u
+horse=$1
+dir=$2
+speeds=(5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8)
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+for u in "${speeds[@]}"; do
+    gait=$dir/gallop-$u.ini
+    if [ ! -f "$gait" ]; then
+        fail "$gait is missing from the gait table"
+        continue
+    fi
+    "$horse" check "$gait" --json > "$tmp/check.json"
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse check exit $status"; fi
+    python3 - "$tmp/check.json" "$gait" "$u" <<'EOF' || failed=$((failed + 1))
+import configparser, json, sys
+check = json.load(open(sys.argv[1]))
+ini = configparser.ConfigParser(inline_comment_prefixes=(';',))
+ini.read(sys.argv[2])
+u = float(sys.argv[3])
+bad = []
+cycles = check["cycles"]
+# Transverse gallop: hind1, then hind2 with or before fore1, then fore2.
+for c in cycles:
+    td = c["touchdown_time"]
+    if not (c["clean"] and 0 <= td[0] < td[1] <= td[2] + 1e-3 and td[2] < td[3]):
+        bad.append("cycle %d is not a transverse gallop stride: %s" % (c["cycle"], td))
+hind = float(ini["gait"]["v_target_hind"])
+fore = float(ini["gait"]["v_target_fore"])
+if not hind > u > fore:
+    bad.append("targets: hind %.3f, speed %.3f, fore %.3f (hind must exceed, fore stay below)" % (hind, u, fore))
+if abs(check["mean_speed"] - u) > 0.02 * u:
+    bad.append("mean speed %.3f m/s is more than 2 %% from %.1f" % (check["mean_speed"], u))
+for b in bad:
+    print("FAILED: %s m/s: %s" % (sys.argv[3], b))
+sys.exit(1 if bad else 0)
+EOF
+    [ $? -eq 0 ] && pass
+    "$horse" simulate "$gait" --time 60 --quiet
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: did not gallop 60 s (simulate exit $status)"; fi
+done
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
