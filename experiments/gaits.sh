@@ -16,6 +16,8 @@
 #   POPULATION [24], GENERATIONS [16]           every speed but the first,
 #   FIRST_POPULATION [40], FIRST_GENERATIONS [30]  the first speed.
 # EVAL_TIME 14 s covers the 5 s transient and the 20 cycles of `horse check`.
+#   EXTEND [16], MAX_GENERATIONS [48]: a speed whose gait fails `horse check` is
+#   searched on, EXTEND generations at a time, up to MAX_GENERATIONS.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,6 +34,8 @@ population=${POPULATION:-24}
 generations=${GENERATIONS:-16}
 first_population=${FIRST_POPULATION:-40}
 first_generations=${FIRST_GENERATIONS:-30}
+extend=${EXTEND:-16}
+max_generations=${MAX_GENERATIONS:-48}
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 
@@ -53,28 +57,58 @@ if [ ! -x "$horse" ]; then
 fi
 mkdir -p "$dir"
 
+# The gait without its command-line comment (which names --resume and
+# --threads): what decides whether a speed's result changed.
+gait_text() { [ -f "$1" ] && grep -v '^; command line:' "$1"; }
+
 previous=""
+base_changed=0
 for u in "${speeds[@]}"; do
     out=$dir/gallop-$u.ini
+    # A search made on another base is stale: start this speed afresh.
+    if [ "$base_changed" -eq 1 ]; then
+        echo "gaits: $u m/s: its base changed, searching afresh"
+        rm -f "$out" "$out.ckpt"
+    fi
+    before=$(gait_text "$out" || true)
     if [ -z "$previous" ]; then
         args=(--population "$first_population" --generations "$first_generations" "${fixed_genes[@]}")
     else
         args=(--population "$population" --generations "$generations" --base "$previous")
     fi
-    if [ -f "$out" ]; then
-        echo "gaits: $u m/s: $out exists, skipped"
+    # A speed counts as done when its gait passes `horse check`. Until then
+    # the search is extended by `extend` generations at a time (resuming its
+    # own checkpoint), up to max_generations; the chain then goes on either
+    # way, and the file's comments and `horse check` tell the result.
+    if [ -f "$out" ] && "$horse" check "$out" > /dev/null; then
+        echo "gaits: $u m/s: $out exists and passes horse check, skipped"
     else
-        resume=()
-        [ -f "$out.ckpt" ] && resume=(--resume)
-        echo "gaits: $u m/s -> $out${resume:+ (resuming)}"
-        status=0
-        "$horse" search --speed "$u" --out "$out" --seed "$seed" --eval-time "$eval_time" \
-            "${args[@]}" "${threads[@]}" "${resume[@]}" || status=$?
-        if [ "$status" -ne 0 ]; then
-            echo "gaits: the search at $u m/s stopped (exit $status); rerun to continue" >&2
-            exit "$status"
-        fi
+        g=${args[3]}
+        while :; do
+            resume=()
+            [ -f "$out.ckpt" ] && resume=(--resume)
+            echo "gaits: $u m/s -> $out, $g generations${resume:+ (resuming)}"
+            status=0
+            gen_args=("${args[@]}")
+            gen_args[3]=$g
+            "$horse" search --speed "$u" --out "$out" --seed "$seed" --eval-time "$eval_time" \
+                "${gen_args[@]}" "${threads[@]}" "${resume[@]}" || status=$?
+            if [ "$status" -ne 0 ]; then
+                echo "gaits: the search at $u m/s stopped (exit $status); rerun to continue" >&2
+                exit "$status"
+            fi
+            if "$horse" check "$out" > /dev/null; then
+                echo "gaits: $u m/s passes horse check after $g generations"
+                break
+            fi
+            if [ "$g" -ge "$max_generations" ]; then
+                echo "gaits: $u m/s does NOT pass horse check after $g generations; going on" >&2
+                break
+            fi
+            g=$((g + extend))
+        done
     fi
+    [ "$before" != "$(gait_text "$out")" ] && base_changed=1
     previous=$out
 done
 echo "gaits: every speed done; the stability result of each is in its file's comments"
