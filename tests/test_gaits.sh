@@ -4,11 +4,17 @@
 # gallops in the transverse order, has the hind target velocity above its
 # speed and the fore target below it (section 4.3), reaches its speed within
 # 2 %, and keeps galloping for 60 s. One `check` run and one 60 s run a gait.
-# Usage: test_gaits.sh HORSE_BINARY GAIT_DIR
+# Usage: test_gaits.sh HORSE_BINARY GAIT_DIR SPEED...  (the speeds of the table,
+# m/s, as in the file names; CMakeLists.txt lists them)
 set -u
 horse=$1
 dir=$2
-speeds=(5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8)
+shift 2
+speeds=("$@")
+if [ "${#speeds[@]}" -eq 0 ]; then
+    echo "test_gaits.sh: no speeds given" >&2
+    exit 2
+fi
 passed=0
 failed=0
 pass() { passed=$((passed + 1)); }
