@@ -61,7 +61,20 @@ add_library(horse_experiments STATIC
     experiments/search.c
     experiments/strides.c
     experiments/stability.c
-    experiments/check.c)
+    experiments/check.c
+    experiments/cli.c
+    experiments/out_file.c
+    experiments/run_record.c
+    experiments/reference.c
+    experiments/phases.c
+    experiments/stick_figure.c
+    experiments/sequence.c
+    experiments/recovery.c
+    experiments/disturb.c
+    experiments/sweep.c
+    experiments/cut.c
+    experiments/csv_read.c
+    experiments/table.c)
 target_include_directories(horse_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments)
 target_link_libraries(horse_experiments PUBLIC horse_model PkgConfig::INIH PkgConfig::GSL Threads::Threads m)
 horse_warnings(horse_experiments)
@@ -94,6 +107,10 @@ set_tests_properties(test_gait_file PROPERTIES
 add_test(NAME test_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:horse>)
 set_tests_properties(test_cli PROPERTIES LABELS "cli" TIMEOUT 300)
+
+add_test(NAME test_figures_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_figures_cli.sh $<TARGET_FILE:horse>)
+set_tests_properties(test_figures_cli PROPERTIES LABELS "cli;figures" TIMEOUT 300)
 
 add_test(NAME test_search
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_search.sh $<TARGET_FILE:horse>)

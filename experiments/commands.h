@@ -37,4 +37,23 @@ void usage_search(FILE *f);
 int cmd_check(int argc, char **argv);
 void usage_check(FILE *f);
 
+/* The figure and table experiments (make figures). */
+int cmd_phases(int argc, char **argv);
+void usage_phases(FILE *f);
+
+int cmd_sequence(int argc, char **argv);
+void usage_sequence(FILE *f);
+
+int cmd_disturb(int argc, char **argv);
+void usage_disturb(FILE *f);
+
+int cmd_sweep(int argc, char **argv);
+void usage_sweep(FILE *f);
+
+int cmd_cut(int argc, char **argv);
+void usage_cut(FILE *f);
+
+int cmd_table(int argc, char **argv);
+void usage_table(FILE *f);
+
 #endif

@@ -11,6 +11,12 @@ static const horse_command commands[] = {
     { "params", "list every gait-file key with default, unit, range", cmd_params, usage_params },
     { "search", "genetic search for the gait parameters of a clean gallop at one speed", cmd_search, usage_search },
     { "check", "test a gait for a stable limit cycle (the paper's 20-cycle trend test)", cmd_check, usage_check },
+    { "phases", "limb angles over the intervals of a stride, retraction onsets (Figs. 2-5)", cmd_phases, usage_phases },
+    { "sequence", "stick figures of one stride at the phases of Fig. 6, animation frames", cmd_sequence, usage_sequence },
+    { "disturb", "soften the ground once in flight, find the new limit cycle (Fig. 7)", cmd_disturb, usage_disturb },
+    { "sweep", "stride frequency, length, cost of transport, leg stiffness per gait (Figs. 8-9)", cmd_sweep, usage_sweep },
+    { "cut", "largest ground-stiffness cut a gait survives, by bisection (tables)", cmd_cut, usage_cut },
+    { "table", "collect the sweep, cut and phases rows into the CSV and LaTeX tables", cmd_table, usage_table },
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 

@@ -1,0 +1,36 @@
+/* Small helpers shared by the figure and table subcommands (phases,
+ * sequence, disturb, sweep, cut, table): option parsing in the style of
+ * `horse simulate` and `horse check`, and reading a gait file with its
+ * --set overrides into a checked horse_config. */
+#ifndef HORSE_CLI_H
+#define HORSE_CLI_H
+
+#include <stddef.h>
+#include "horse.h"
+
+#define CLI_MAX_SETS 256
+
+/* "--name VALUE" or "--name=VALUE": returns 1 and sets *value if argv[*i] is
+ * the option (advancing *i past a separate value); sets *missing if the
+ * value is absent. Returns 0 if argv[*i] is another option. */
+int cli_option_value(int argc, char **argv, int *i, const char *name, const char **value,
+                     int *missing);
+
+/* A whole finite number in [min, max]: 1 and *out set, else 0. */
+int cli_number(const char *s, double min, double max, double *out);
+
+/* A whole integer in [min, max]. */
+int cli_integer(const char *s, int min, int max, int *out);
+
+/* Read the gait file, set the output interval (> 0: seconds between
+ * samples; <= 0: keep the file's), apply the --set overrides in order and
+ * check the result. On failure prints "horse CMD: message" to stderr and
+ * returns HORSE_EXIT_BAD_INPUT; 0 on success. */
+int cli_load_config(const char *cmd, const char *gait, const char *const *sets, int n_sets,
+                    double output_interval, horse_config *cfg);
+
+/* File name without directory and without a trailing ".ini":
+ * "experiments/gaits/gallop-6.8.ini" -> "gallop-6.8". */
+void cli_gait_stem(const char *gait, char *buf, size_t n);
+
+#endif

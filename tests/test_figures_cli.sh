@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# Command-line checks of the figure and table subcommands (phases, sequence, disturb,
+# sweep, cut, table) and of experiments/figures.sh: help, bad input (exit 2), outputs
+# written whole (no temporary file left), short real runs on a committed gait.
+# usage: tests/test_figures_cli.sh PATH/TO/horse
+# Ends with a line "N passed, M failed"; exit status 0 only if M is 0.
+set -u
+
+horse=${1:?usage: test_figures_cli.sh PATH/TO/horse}
+here=$(cd "$(dirname "$0")" && pwd)
+root="$here/.."
+gait="$root/experiments/gaits/gallop-5.0.ini"
+work=$(mktemp -d "${TMPDIR:-/tmp}/test_figures_cli.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAILED: $*" >&2; }
+
+# run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; stdout/stderr in $work/out, $work/err
+run() {
+    local want=$1 what=$2
+    shift 3
+    "$horse" "$@" >"$work/out" 2>"$work/err"
+    local got=$?
+    if [ "$got" -eq "$want" ]; then
+        pass
+    else
+        fail "$what: exit $got, expected $want (horse $*)"
+        sed 's/^/    stderr: /' "$work/err" >&2
+    fi
+}
+
+contains() { # FILE TEXT DESCRIPTION
+    if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $(basename "$1")"; fi
+}
+
+exists() { # FILE DESCRIPTION
+    if [ -s "$1" ]; then pass; else fail "$2: $1 missing or empty"; fi
+}
+
+no_tmp() { # DIR DESCRIPTION
+    if find "$1" -name '*.tmp.*' | grep -q .; then fail "$2: temporary files left in $1"; else pass; fi
+}
+
+# --- help and bad input, every subcommand
+for sub in phases sequence disturb sweep cut table; do
+    run 0 "$sub --help" -- "$sub" --help
+    contains "$work/out" "usage: horse $sub" "$sub --help prints its usage"
+    run 0 "help $sub" -- help "$sub"
+    run 2 "$sub with an unknown option" -- "$sub" "$gait" --out "$work/x" --frobnicate
+    contains "$work/err" "--frobnicate" "$sub names the unknown option"
+    run 2 "$sub without a gait file" -- "$sub" --out "$work/x"
+done
+for sub in phases sequence disturb sweep cut; do
+    run 2 "$sub with a missing gait file" -- "$sub" "$work/none.ini" --out "$work/x"
+    contains "$work/err" "none.ini" "$sub names the missing gait file"
+    run 2 "$sub with a bad --set" -- "$sub" "$gait" --out "$work/x" --set gait.speed=fast
+done
+run 2 "phases without --out" -- phases "$gait"
+run 2 "phases bad --cycles" -- phases "$gait" --out "$work/x" --cycles 0
+run 2 "phases --min-cycles > --cycles" -- phases "$gait" --out "$work/x" --cycles 3 --min-cycles 4
+run 2 "sequence bad --frames" -- sequence "$gait" --out "$work/x" --frames 1
+run 2 "disturb bad --k-after" -- disturb "$gait" --out "$work/x" --k-after soft
+run 2 "cut bad --tolerance" -- cut "$gait" --out "$work/x.csv" --tolerance 0
+run 2 "table without --data" -- table "$gait" --out "$work/x"
+run 2 "table with no data" -- table "$gait" --data "$work/nodata" --out "$work/x"
+contains "$work/err" "nodata/sweep/gallop-5.0.csv" "table names the missing file"
+
+# --- short real runs (1 s transient, few cycles)
+d="$work/data"
+run 0 "sequence" -- sequence "$gait" --transient 1 --frames 10 --out "$d/sequence"
+for f in sequence.csv sequence_segments.csv animation.csv animation_segments.csv; do
+    exists "$d/sequence/$f" "sequence writes $f"
+done
+rows=$(grep -vc '^#' "$d/sequence/sequence.csv")
+[ "$rows" -eq 10 ] && pass || fail "sequence.csv: $rows lines, expected a header and 9 phases"
+run 0 "phases" -- phases "$gait" --transient 1 --cycles 4 --min-cycles 3 --out "$d/phases/gallop-5.0"
+for f in phases_aerial.csv phases_hind.csv phases_hind_fore.csv phases_fore.csv onsets.csv phases_cycles.csv; do
+    exists "$d/phases/gallop-5.0/$f" "phases writes $f"
+done
+contains "$d/phases/gallop-5.0/onsets.csv" "fig5,fore,fore2" "onsets.csv has the fig5 row"
+run 0 "sweep" -- sweep "$gait" --transient 1 --cycles 4 --out "$d/sweep/gallop-5.0.csv"
+contains "$d/sweep/gallop-5.0.csv" "stride_frequency_hz" "sweep header names its columns"
+run 0 "cut" -- cut "$gait" --cut-time 1 --window 3 --max-cycles 2 --tolerance 0.3 --out "$d/cut/gallop-5.0.csv"
+contains "$d/cut/gallop-5.0.csv" "largest_cut" "cut header"
+run 0 "table" -- table "$gait" --data "$d" --out "$work/tables"
+for t in gaits.csv table_cost.tex table_mechanics.tex table_ground.tex table_onsets.tex table_params.tex table_gaits.tex; do
+    exists "$work/tables/$t" "table writes $t"
+done
+contains "$work/tables/table_cost.tex" "\\toprule" "LaTeX table uses booktabs"
+no_tmp "$work" "every output renamed into place"
+
+# --- figures.sh: a missing gait is an error, not a skip
+HORSE="$horse" SPEEDS="5.0 9.9" bash "$root/experiments/figures.sh" >"$work/out" 2>"$work/err"
+got=$?
+[ "$got" -ne 0 ] && pass || fail "figures.sh with a missing gait exited 0"
+contains "$work/err" "gallop-9.9.ini" "figures.sh names the missing gait"
+HORSE="$work/no-horse" bash "$root/experiments/figures.sh" >"$work/out" 2>"$work/err"
+[ $? -ne 0 ] && pass || fail "figures.sh without a binary exited 0"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
