@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli.h"
 #include "commands.h"
 #include "gait_file.h"
 #include "horse.h"
@@ -107,40 +108,6 @@ static int bad_usage(const char *fmt, const char *what)
     return HORSE_EXIT_BAD_INPUT;
 }
 
-/* A whole finite number in [min, max]. */
-static int number_in(const char *s, double min, double max, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !isfinite(v) || v < min || v > max)
-        return 0;
-    *out = v;
-    return 1;
-}
-
-/* Takes "--name VALUE" or "--name=VALUE"; returns 1 and sets *value if argv[*i] is it. */
-static int option_value(int argc, char **argv, int *i, const char *name, const char **value,
-                        int *missing)
-{
-    size_t n = strlen(name);
-    const char *a = argv[*i];
-    if (strncmp(a, name, n) != 0)
-        return 0;
-    if (a[n] == '=') {
-        *value = a + n + 1;
-        return 1;
-    }
-    if (a[n] != '\0')
-        return 0;
-    if (*i + 1 >= argc) {
-        *missing = 1;
-        return 1;
-    }
-    *value = argv[++*i];
-    return 1;
-}
-
 static int parse_args(int argc, char **argv, check_args *a)
 {
     memset(a, 0, sizeof *a);
@@ -164,23 +131,23 @@ static int parse_args(int argc, char **argv, check_args *a)
             a->help = 1;
         } else if (strcmp(arg, "--json") == 0) {
             a->json = 1;
-        } else if (option_value(argc, argv, &i, "--cycles", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--cycles", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!number_in(v, 3, STRIDE_MAX - 1, &x) || x != floor(x))
+            if (!cli_number(v, 3, STRIDE_MAX - 1, &x) || x != floor(x))
                 return bad_usage("--cycles: '%s' is not a whole number in [3, 511]", v);
             a->cycles = (int)x;
-        } else if (option_value(argc, argv, &i, "--transient", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--transient", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!number_in(v, 0, 1e5, &a->transient))
+            if (!cli_number(v, 0, 1e5, &a->transient))
                 return bad_usage("--transient: '%s' is not a time in [0, 1e5] s", v);
-        } else if (option_value(argc, argv, &i, "--time", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--time", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!number_in(v, 0, 1e6, &a->t_end) || a->t_end <= 0)
+            if (!cli_number(v, 0, 1e6, &a->t_end) || a->t_end <= 0)
                 return bad_usage("--time: '%s' is not a time in (0, 1e6] s", v);
-        } else if (option_value(argc, argv, &i, "--set", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs section.key=value", arg);
             if (a->n_sets == MAX_SETS)

@@ -43,6 +43,15 @@ int cli_number(const char *s, double min, double max, double *out)
     return 1;
 }
 
+int cli_positive(const char *s, double max, double *out)
+{
+    double v;
+    if (!cli_number(s, 0, max, &v) || v <= 0)
+        return 0;
+    *out = v;
+    return 1;
+}
+
 int cli_integer(const char *s, int min, int max, int *out)
 {
     char *end;

@@ -1,5 +1,4 @@
-/* Small helpers shared by the figure and table subcommands (phases,
- * sequence, disturb, sweep, cut, table): option parsing in the style of
+/* Small helpers shared by the subcommands: option parsing in the style of
  * `horse simulate` and `horse check`, and reading a gait file with its
  * --set overrides into a checked horse_config. */
 #ifndef HORSE_CLI_H
@@ -18,6 +17,9 @@ int cli_option_value(int argc, char **argv, int *i, const char *name, const char
 
 /* A whole finite number in [min, max]: 1 and *out set, else 0. */
 int cli_number(const char *s, double min, double max, double *out);
+
+/* A whole finite number in (0, max]. */
+int cli_positive(const char *s, double max, double *out);
 
 /* A whole integer in [min, max]. */
 int cli_integer(const char *s, int min, int max, int *out);

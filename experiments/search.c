@@ -19,6 +19,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli.h"
 #include "commands.h"
 #include "gait_file.h"
 #include "horse.h"
@@ -835,40 +836,6 @@ static int bad_usage(const char *fmt, const char *what)
     return HORSE_EXIT_BAD_INPUT;
 }
 
-/* Takes "--name VALUE" or "--name=VALUE"; returns 1 and sets *value if argv[*i] is it. */
-static int option_value(int argc, char **argv, int *i, const char *name, const char **value,
-                        int *missing)
-{
-    size_t n = strlen(name);
-    const char *a = argv[*i];
-    if (strncmp(a, name, n) != 0)
-        return 0;
-    if (a[n] == '=') {
-        *value = a + n + 1;
-        return 1;
-    }
-    if (a[n] != '\0')
-        return 0;
-    if (*i + 1 >= argc) {
-        *missing = 1;
-        return 1;
-    }
-    *value = argv[++*i];
-    return 1;
-}
-
-/* A whole finite number in (0, max]. */
-static int positive_number(const char *s, double max, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !isfinite(v) || v <= 0 || v > max)
-        return 0;
-    *out = v;
-    return 1;
-}
-
 static int int_in(const char *s, long lo, long hi, int *out)
 {
     char *end;
@@ -898,21 +865,21 @@ static int parse_args(int argc, char **argv, search_args *a)
             a->resume = 1;
         } else if (strcmp(arg, "--quiet") == 0) {
             a->quiet = 1;
-        } else if (option_value(argc, argv, &i, "--speed", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--speed", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!positive_number(v, 20, &a->speed))
+            if (!cli_positive(v, 20, &a->speed))
                 return bad_usage("--speed: '%s' is not a speed in (0, 20] m/s", v);
             have_speed = 1;
-        } else if (option_value(argc, argv, &i, "--out", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--out", &v, &missing)) {
             if (missing || !v[0])
                 return bad_usage("%s needs a file name", arg);
             a->out = v;
-        } else if (option_value(argc, argv, &i, "--base", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--base", &v, &missing)) {
             if (missing || !v[0])
                 return bad_usage("%s needs a file name", arg);
             a->base = v;
-        } else if (option_value(argc, argv, &i, "--seed", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--seed", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
             char *end;
@@ -922,27 +889,27 @@ static int parse_args(int argc, char **argv, search_args *a)
                 v[0] == ' ')
                 return bad_usage("--seed: '%s' is not a whole number in [0, 2^64-1]", v);
             a->seed = s;
-        } else if (option_value(argc, argv, &i, "--threads", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--threads", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
             if (!int_in(v, 1, MAX_THREADS, &a->threads))
                 return bad_usage("--threads: '%s' is not a count in [1, 1024]", v);
-        } else if (option_value(argc, argv, &i, "--population", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--population", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
             if (!int_in(v, 4, MAX_POPULATION, &a->population))
                 return bad_usage("--population: '%s' is not a count in [4, 100000]", v);
-        } else if (option_value(argc, argv, &i, "--generations", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--generations", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
             if (!int_in(v, 1, 1000000, &a->generations))
                 return bad_usage("--generations: '%s' is not a count in [1, 1000000]", v);
-        } else if (option_value(argc, argv, &i, "--eval-time", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--eval-time", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!positive_number(v, 1e4, &a->eval_time))
+            if (!cli_positive(v, 1e4, &a->eval_time))
                 return bad_usage("--eval-time: '%s' is not a time in (0, 10000] s", v);
-        } else if (option_value(argc, argv, &i, "--gene", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--gene", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs section.key=min:max", arg);
             if (a->n_genes == MAX_GENES)

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "cli.h"
 #include "commands.h"
 #include "gait_file.h"
 #include "horse.h"
@@ -97,40 +98,6 @@ static int bad_usage(const char *fmt, const char *what)
     return HORSE_EXIT_BAD_INPUT;
 }
 
-/* A whole finite number in (0, max]. */
-static int positive_number(const char *s, double max, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !isfinite(v) || v <= 0 || v > max)
-        return 0;
-    *out = v;
-    return 1;
-}
-
-/* Takes "--name VALUE" or "--name=VALUE"; returns 1 and sets *value if argv[*i] is it. */
-static int option_value(int argc, char **argv, int *i, const char *name, const char **value,
-                        int *missing)
-{
-    size_t n = strlen(name);
-    const char *a = argv[*i];
-    if (strncmp(a, name, n) != 0)
-        return 0;
-    if (a[n] == '=') {
-        *value = a + n + 1;
-        return 1;
-    }
-    if (a[n] != '\0')
-        return 0;
-    if (*i + 1 >= argc) {
-        *missing = 1;
-        return 1;
-    }
-    *value = argv[++*i];
-    return 1;
-}
-
 static int parse_args(int argc, char **argv, sim_args *a)
 {
     memset(a, 0, sizeof *a);
@@ -154,29 +121,29 @@ static int parse_args(int argc, char **argv, sim_args *a)
             a->json = 1;
         } else if (strcmp(arg, "--quiet") == 0) {
             a->quiet = 1;
-        } else if (option_value(argc, argv, &i, "--time", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--time", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!positive_number(v, 1e6, &a->t_end))
+            if (!cli_positive(v, 1e6, &a->t_end))
                 return bad_usage("--time: '%s' is not a time in (0, 1e6] s", v);
-        } else if (option_value(argc, argv, &i, "--rate", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--rate", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
-            if (!positive_number(v, 1e6, &a->rate))
+            if (!cli_positive(v, 1e6, &a->rate))
                 return bad_usage("--rate: '%s' is not a rate in (0, 1e6] Hz", v);
-        } else if (option_value(argc, argv, &i, "--out", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--out", &v, &missing)) {
             if (missing || !v[0])
                 return bad_usage("%s needs a file name", arg);
             a->out = v;
-        } else if (option_value(argc, argv, &i, "--accuracy", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--accuracy", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
             a->accuracy = v;
-        } else if (option_value(argc, argv, &i, "--integrator", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--integrator", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
             a->integrator = v;
-        } else if (option_value(argc, argv, &i, "--set", &v, &missing)) {
+        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs section.key=value", arg);
             if (a->n_sets == MAX_SETS)
