@@ -1,5 +1,5 @@
 /* Reference numbers the figure and table subcommands compare with. Every
- * number comes from /work/shared/reference/facts.md with its label there:
+ * number comes from shared/reference/facts.md with its label there:
  * [paper] Herr & McMahon 2001 (the paper reproduced), [lit] read in the
  * cited source, [memory] a classic value quoted without its source at hand
  * (a band centre, never a tight target), [derived] arithmetic on those.
