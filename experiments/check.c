@@ -209,31 +209,6 @@ static int on_sample(const horse_sample *s, void *user)
 
 /* --------------------------------------------------------------- output */
 
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\')
-            fprintf(f, "\\%c", ch);
-        else if (ch == '\n')
-            fputs("\\n", f);
-        else if (ch < 0x20)
-            fprintf(f, "\\u%04x", ch);
-        else
-            fputc(ch, f);
-    }
-    fputc('"', f);
-}
-
-static void json_number(FILE *f, double v)
-{
-    if (isfinite(v))
-        fprintf(f, "%.9g", v);
-    else
-        fputs("null", f);
-}
-
 typedef struct outcome {
     const char *gait;
     const horse_result *res;
@@ -325,34 +300,34 @@ static void print_text(FILE *f, const outcome *o)
 static void print_json(FILE *f, const outcome *o)
 {
     fputs("{\"gait\": ", f);
-    json_string(f, o->gait);
+    cli_json_string(f, o->gait);
     fputs(", \"status\": ", f);
-    json_string(f, horse_status_name(o->res->status));
+    cli_json_string(f, horse_status_name(o->res->status));
     fputs(", \"reason\": ", f);
-    json_string(f, o->res->reason);
+    cli_json_string(f, o->res->reason);
     fputs(", \"t_end\": ", f);
-    json_number(f, o->res->t_end);
+    cli_json_number(f, o->res->t_end);
     fputs(", \"time_limit\": ", f);
-    json_number(f, o->t_limit);
+    cli_json_number(f, o->t_limit);
     fputs(", \"transient\": ", f);
-    json_number(f, o->transient);
+    cli_json_number(f, o->transient);
     fprintf(f, ", \"cycles_wanted\": %d, \"strides_total\": %d, \"first_stride\": %d", o->wanted,
             o->log->count, o->first);
     fputs(", \"cycles\": [", f);
     for (int k = 0; k < o->n; k++) {
         const stride_record *r = &o->log->strides[o->first + k];
         fprintf(f, "%s{\"cycle\": %d, \"t_start\": ", k ? ", " : "", k);
-        json_number(f, r->t_start);
+        cli_json_number(f, r->t_start);
         fputs(", \"duration\": ", f);
-        json_number(f, r->duration);
+        cli_json_number(f, r->duration);
         fputs(", \"length\": ", f);
-        json_number(f, r->length);
+        cli_json_number(f, r->length);
         fputs(", \"apex_height\": ", f);
-        json_number(f, r->apex_height);
+        cli_json_number(f, r->apex_height);
         fputs(", \"pitch_at_touchdown\": ", f);
-        json_number(f, r->pitch_at_touchdown);
+        cli_json_number(f, r->pitch_at_touchdown);
         fputs(", \"mean_speed\": ", f);
-        json_number(f, r->mean_speed);
+        cli_json_number(f, r->mean_speed);
         fprintf(f, ", \"clean\": %s, \"touchdown_time\": [", r->clean ? "true" : "false");
         for (int i = 0; i < LIMB_COUNT; i++) {
             if (i)
@@ -360,7 +335,7 @@ static void print_json(FILE *f, const outcome *o)
             if (r->touchdown_time[i] < 0)
                 fputs("null", f);
             else
-                json_number(f, r->touchdown_time[i]);
+                cli_json_number(f, r->touchdown_time[i]);
         }
         fputs("], \"n_touchdowns\": [", f);
         for (int i = 0; i < LIMB_COUNT; i++)
@@ -382,32 +357,32 @@ static void print_json(FILE *f, const outcome *o)
         for (int q = 0; q < 3; q++) {
             const trend *t = quantity(&o->rep, q);
             fprintf(f, "%s\"%s\": ", q ? ", " : "", quantity_name[q]);
-            json_number(f, j == 0 ? t->slope : j == 1 ? t->p_value : t->t_stat);
+            cli_json_number(f, j == 0 ? t->slope : j == 1 ? t->p_value : t->t_stat);
         }
         fputc('}', f);
     }
     fputs(", \"alpha\": ", f);
-    json_number(f, CHECK_ALPHA);
+    cli_json_number(f, CHECK_ALPHA);
     double nan = NAN;
     fputs(", \"mean_speed\": ", f);
-    json_number(f, o->n > 0 ? o->mean_speed : nan);
+    cli_json_number(f, o->n > 0 ? o->mean_speed : nan);
     fputs(", \"target_speed\": ", f);
-    json_number(f, o->target_speed);
+    cli_json_number(f, o->target_speed);
     fputs(", \"speed_error_percent\": ", f);
-    json_number(f, o->n > 0 ? 100.0 * (o->mean_speed - o->target_speed) / o->target_speed : nan);
+    cli_json_number(f, o->n > 0 ? 100.0 * (o->mean_speed - o->target_speed) / o->target_speed : nan);
     fputs(", \"stride_frequency\": ", f);
-    json_number(f, o->n > 0 ? o->stride_frequency : nan);
+    cli_json_number(f, o->n > 0 ? o->stride_frequency : nan);
     fputs(", \"duration_min\": ", f);
-    json_number(f, o->min_duration);
+    cli_json_number(f, o->min_duration);
     fputs(", \"duration_max\": ", f);
-    json_number(f, o->max_duration);
+    cli_json_number(f, o->max_duration);
     fputs(", \"duration_sd\": ", f);
-    json_number(f, o->sd_duration);
+    cli_json_number(f, o->sd_duration);
     fputs(", \"mean_stride_length\": ", f);
-    json_number(f, o->n > 0 ? o->mean_length : nan);
+    cli_json_number(f, o->n > 0 ? o->mean_length : nan);
     fprintf(f, ", \"n_cycles\": %d, \"clean_cycles\": %d, \"stable\": %s, \"verdict\": ", o->n,
             o->clean, o->stable ? "true" : "false");
-    json_string(f, o->verdict);
+    cli_json_string(f, o->verdict);
     fprintf(f, ", \"exit_status\": %d}\n", o->exit_status);
 }
 

@@ -5,6 +5,7 @@
 #define HORSE_CLI_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "horse.h"
 
 #define CLI_MAX_SETS 256
@@ -34,5 +35,11 @@ int cli_load_config(const char *cmd, const char *gait, const char *const *sets, 
 /* File name without directory and without a trailing ".ini":
  * "experiments/gaits/gallop-6.8.ini" -> "gallop-6.8". */
 void cli_gait_stem(const char *gait, char *buf, size_t n);
+
+/* A JSON string literal for s (quotes, backslashes, control characters escaped). */
+void cli_json_string(FILE *f, const char *s);
+
+/* A JSON number, or null when v is not finite. */
+void cli_json_number(FILE *f, double v);
 
 #endif

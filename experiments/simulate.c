@@ -191,31 +191,6 @@ static int on_sample(const horse_sample *s, void *user)
     return 0;
 }
 
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\')
-            fprintf(f, "\\%c", ch);
-        else if (ch == '\n')
-            fputs("\\n", f);
-        else if (ch < 0x20)
-            fprintf(f, "\\u%04x", ch);
-        else
-            fputc(ch, f);
-    }
-    fputc('"', f);
-}
-
-static void json_number(FILE *f, double v)
-{
-    if (isfinite(v))
-        fprintf(f, "%.9g", v);
-    else
-        fputs("null", f);
-}
-
 typedef struct summary {
     const horse_result *r;
     const char *status;
@@ -232,24 +207,24 @@ static void print_summary(FILE *f, const summary *s, int json)
     double factor = s->wall > 0 ? r->t_end / s->wall : NAN;
     if (json) {
         fputs("{\"status\": ", f);
-        json_string(f, s->status);
+        cli_json_string(f, s->status);
         fputs(", \"reason\": ", f);
-        json_string(f, s->reason);
+        cli_json_string(f, s->reason);
         fputs(", \"t_end\": ", f);
-        json_number(f, r->t_end);
+        cli_json_number(f, r->t_end);
         fputs(", \"distance\": ", f);
-        json_number(f, r->distance);
+        cli_json_number(f, r->distance);
         fputs(", \"mean_speed\": ", f);
-        json_number(f, r->mean_speed);
+        cli_json_number(f, r->mean_speed);
         fprintf(f, ", \"steps\": %ld, \"realizations\": %ld, \"events\": %ld", r->steps,
                 r->realizations, r->events);
         fputs(", \"wall_time\": ", f);
-        json_number(f, s->wall);
+        cli_json_number(f, s->wall);
         fputs(", \"realtime_factor\": ", f);
-        json_number(f, factor);
+        cli_json_number(f, factor);
         fputs(", \"csv\": ", f);
         if (s->csv)
-            json_string(f, s->csv);
+            cli_json_string(f, s->csv);
         else
             fputs("null", f);
         fprintf(f, ", \"rows\": %ld, \"exit_status\": %d}\n", s->rows, s->exit_status);
