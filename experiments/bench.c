@@ -17,7 +17,7 @@ void usage_bench(FILE *f)
             "usage: horse bench [GAIT.ini] [--strides N] [--runs R] [--json-out FILE]\n"
             "\n"
             "Time N strides (default 20, at 0.447 s a stride) of the gait (default\n"
-            "experiments/gaits/example-5.2.ini) R times (default 5) on one core, with\n"
+            "experiments/gaits/gallop-5.2.ini) R times (default 5) on one core, with\n"
             "no output and with 1 kHz samples, and print the medians: realtime factor\n"
             "(simulated s per wall s), derivative evaluations per simulated second and\n"
             "the wall time of one evaluation. --json-out also writes them as JSON\n"
@@ -103,7 +103,7 @@ static void machine(char *buf, size_t n)
 
 int cmd_bench(int argc, char **argv)
 {
-    const char *gait = "experiments/gaits/example-5.2.ini", *json = NULL;
+    const char *gait = "experiments/gaits/gallop-5.2.ini", *json = NULL;
     int strides = 20, runs = 5;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
