@@ -63,6 +63,7 @@ add_library(horse_experiments STATIC
     experiments/stability.c
     experiments/check.c
     experiments/cli.c
+    experiments/interrupt.c
     experiments/out_file.c
     experiments/run_record.c
     experiments/reference.c

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "gait_file.h"
 #include "horse.h"
@@ -66,25 +67,6 @@ void usage_check(FILE *f)
             "significant trend, or fewer than N cycles after the transient within\n"
             "--time), 2 bad input (command line, gait file, config check), 1 any other\n"
             "failure (integrator), 130 interrupted by SIGINT (143 SIGTERM).\n");
-}
-
-/* ------------------------------------------------------------ signals */
-
-static volatile sig_atomic_t stop_signal = 0;
-
-static void on_signal(int sig)
-{
-    stop_signal = sig;
-}
-
-static void install_handlers(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
 }
 
 /* ------------------------------------------------------------ options */
@@ -201,7 +183,7 @@ static int on_sample(const horse_sample *s, void *user)
 {
     check_ctx *x = user;
     stride_log_sample(s, x->log);
-    if (stop_signal)
+    if (interrupt_signal())
         return 1;
     find_first(x);
     return tested(x) >= x->cycles || x->log->count >= STRIDE_MAX;
@@ -491,7 +473,7 @@ int cmd_check(int argc, char **argv)
         return HORSE_EXIT_BAD_INPUT;
     }
 
-    install_handlers();
+    interrupt_install();
 
     horse_sim *sim = horse_sim_create(&cfg, err, sizeof err);
     if (!sim) {
@@ -511,14 +493,14 @@ int cmd_check(int argc, char **argv)
     check_ctx ctx = { log, a.transient, a.cycles, -1 };
     horse_result res;
     memset(&res, 0, sizeof res);
-    if (!stop_signal)
+    if (!interrupt_signal())
         horse_sim_run(sim, a.t_end, on_sample, on_event, &ctx, &res);
     horse_sim_destroy(sim);
 
-    if (stop_signal) {
-        fprintf(stderr, "horse check: interrupted (%s)\n", stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+    if (interrupt_signal()) {
+        fprintf(stderr, "horse check: interrupted (%s)\n", interrupt_signal() == SIGINT ? "SIGINT" : "SIGTERM");
         free(log);
-        return 128 + stop_signal;
+        return 128 + interrupt_signal();
     }
     if (res.status == HORSE_FAILED) {
         fprintf(stderr, "horse check: %s\n", res.reason[0] ? res.reason : "the run failed");

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "out_file.h"
 #include "recovery.h"
@@ -363,7 +364,7 @@ int cmd_cut(int argc, char **argv)
             usage_cut(stdout);
         return rc;
     }
-    run_record_signals();
+    interrupt_install();
     gait_result *res = calloc((size_t)a.n_gaits, sizeof *res);
     if (!res) {
         fprintf(stderr, "horse cut: out of memory\n");

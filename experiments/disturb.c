@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "out_file.h"
 #include "recovery.h"
@@ -187,7 +188,7 @@ int cmd_disturb(int argc, char **argv)
         return HORSE_EXIT_FAILURE;
     }
 
-    run_record_signals();
+    interrupt_install();
     run_record rc_cut, rc_plain;
     if (run_record_init(&rc_cut, 1) != 0 || run_record_init(&rc_plain, 1) != 0) {
         fprintf(stderr, "horse disturb: out of memory\n");

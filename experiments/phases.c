@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "out_file.h"
 #include "reference.h"
@@ -488,7 +489,7 @@ int cmd_phases(int argc, char **argv)
         return HORSE_EXIT_FAILURE;
     }
 
-    run_record_signals();
+    interrupt_install();
     run_record rec;
     if (run_record_init(&rec, 1) != 0) {
         fprintf(stderr, "horse phases: out of memory\n");

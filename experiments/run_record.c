@@ -9,28 +9,7 @@
 #include <string.h>
 
 #include "commands.h"
-
-static volatile sig_atomic_t stop_signal = 0;
-
-static void on_signal(int sig)
-{
-    stop_signal = sig;
-}
-
-void run_record_signals(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-}
-
-int run_record_interrupted(void)
-{
-    return stop_signal;
-}
+#include "interrupt.h"
 
 int run_record_init(run_record *r, int keep_samples)
 {
@@ -88,7 +67,7 @@ static int on_sample(const horse_sample *s, void *user)
         }
         r->samples[r->n_samples++] = *s;
     }
-    if (stop_signal || r->out_of_memory)
+    if (interrupt_signal() || r->out_of_memory)
         return 1;
     return r->stop ? r->stop(r, r->stop_user) : 0;
 }
@@ -106,11 +85,11 @@ int run_record_run(run_record *r, const horse_config *cfg, double t_end, char *e
     stride_log_init(r->log, r->body_weight);
     r->n_samples = r->n_events = 0;
     memset(&r->result, 0, sizeof r->result);
-    if (!stop_signal)
+    if (!interrupt_signal())
         horse_sim_run(sim, t_end, on_sample, on_event, r, &r->result);
     horse_sim_destroy(sim);
-    if (stop_signal)
-        return 128 + stop_signal;
+    if (interrupt_signal())
+        return 128 + interrupt_signal();
     if (r->out_of_memory) {
         snprintf(err, errlen, "out of memory");
         return HORSE_EXIT_FAILURE;

@@ -43,10 +43,6 @@ void run_record_free(run_record *r);
 int run_record_run(run_record *r, const horse_config *cfg, double t_end, char *err,
                    size_t errlen);
 
-/* Install the SIGINT/SIGTERM handlers; the signal number caught, or 0. */
-void run_record_signals(void);
-int run_record_interrupted(void);
-
 /* Index of the first kept sample with t >= time (n_samples if none). */
 size_t run_record_sample_at(const run_record *r, double t);
 

@@ -12,7 +12,6 @@
 #include <pthread.h>
 #include <signal.h>
 #include <stdarg.h>
-#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +19,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "gait_file.h"
 #include "horse.h"
@@ -126,26 +126,9 @@ void usage_search(FILE *f)
 
 /* ------------------------------------------------------------ signals */
 
-static atomic_int stop_signal;
-
-static void on_signal(int sig)
-{
-    atomic_store(&stop_signal, sig);
-}
-
-static void install_handlers(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-}
-
 static int stopped(void)
 {
-    return atomic_load(&stop_signal) != 0;
+    return interrupt_signal() != 0;
 }
 
 /* ---------------------------------------------------------------- PRNG */
@@ -1285,7 +1268,7 @@ static int writable_dir(const char *out, char *err, size_t errlen)
 
 static int interrupted(const search_args *a, const char *ckpt, int done, int argc, char **argv)
 {
-    int sig = atomic_load(&stop_signal);
+    int sig = interrupt_signal();
     fprintf(stderr, "horse search: interrupted by %s; ", sig == SIGTERM ? "SIGTERM" : "SIGINT");
     if (done > 0)
         fprintf(stderr, "the checkpoint %s holds %d of %d generations.\n", ckpt, done,
@@ -1382,7 +1365,7 @@ int cmd_search(int argc, char **argv)
                     done_gens, s.generations);
     }
 
-    install_handlers();
+    interrupt_install();
     progress pr;
     memset(&pr, 0, sizeof pr);
     pr.show = !a.quiet && isatty(STDERR_FILENO);

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "out_file.h"
 #include "reference.h"
@@ -224,7 +225,7 @@ int cmd_sequence(int argc, char **argv)
         return HORSE_EXIT_FAILURE;
     }
 
-    run_record_signals();
+    interrupt_install();
     run_record rec;
     if (run_record_init(&rec, 1) != 0) {
         fprintf(stderr, "horse sequence: out of memory\n");

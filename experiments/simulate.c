@@ -9,6 +9,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "gait_file.h"
 #include "horse.h"
@@ -54,25 +55,6 @@ void usage_simulate(FILE *f)
             "exit status: 0 completed, 3 the horse fell, 2 bad input (command line, gait\n"
             "file, config check), 1 any other failure (integrator, I/O), 130 interrupted\n"
             "by SIGINT (143 SIGTERM).\n");
-}
-
-/* ------------------------------------------------------------ signals */
-
-static volatile sig_atomic_t stop_signal = 0;
-
-static void on_signal(int sig)
-{
-    stop_signal = sig;
-}
-
-static void install_handlers(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
 }
 
 /* ------------------------------------------------------------ options */
@@ -182,7 +164,7 @@ typedef struct sample_ctx {
 static int on_sample(const horse_sample *s, void *user)
 {
     sample_ctx *x = user;
-    if (stop_signal)
+    if (interrupt_signal())
         return 1;
     if (x->csv && run_csv_write(x->csv, s) != 0) {
         x->write_errno = errno ? errno : EIO;
@@ -287,7 +269,7 @@ int cmd_simulate(int argc, char **argv)
         return HORSE_EXIT_BAD_INPUT;
     }
 
-    install_handlers();
+    interrupt_install();
 
     sample_ctx ctx = { NULL, 0 };
     if (a.out) {
@@ -308,15 +290,15 @@ int cmd_simulate(int argc, char **argv)
     horse_result res;
     memset(&res, 0, sizeof res);
     double t0 = now();
-    int run_rc = stop_signal ? 0 : horse_sim_run(sim, a.t_end, on_sample, NULL, &ctx, &res);
+    int run_rc = interrupt_signal() ? 0 : horse_sim_run(sim, a.t_end, on_sample, NULL, &ctx, &res);
     double wall = now() - t0;
     horse_sim_destroy(sim);
 
     summary s = { &res, horse_status_name(res.status), res.reason, wall, NULL, 0, 0 };
-    if (stop_signal) {
+    if (interrupt_signal()) {
         s.status = "interrupted";
-        s.reason = stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
-        s.exit_status = 128 + stop_signal;
+        s.reason = interrupt_signal() == SIGINT ? "SIGINT" : "SIGTERM";
+        s.exit_status = 128 + interrupt_signal();
     } else if (ctx.write_errno) {
         snprintf(err, sizeof err, "%s: write failed: %s", a.out, strerror(ctx.write_errno));
         s.reason = err;

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "out_file.h"
 #include "reference.h"
@@ -401,7 +402,7 @@ int cmd_sweep(int argc, char **argv)
             usage_sweep(stdout);
         return rc;
     }
-    run_record_signals();
+    interrupt_install();
     sweep_row *rows = calloc((size_t)a.n_gaits, sizeof *rows);
     if (!rows) {
         fprintf(stderr, "horse sweep: out of memory\n");
