@@ -457,21 +457,8 @@ int cmd_check(int argc, char **argv)
 
     char err[1024];
     horse_config cfg;
-    if (gait_file_read(a.gait, &cfg, err, sizeof err) != GAIT_OK) {
-        fprintf(stderr, "horse check: %s\n", err);
+    if (cli_load_config("check", a.gait, a.sets, a.n_sets, CHECK_OUTPUT_INTERVAL, &cfg))
         return HORSE_EXIT_BAD_INPUT;
-    }
-    cfg.sim.output_interval = CHECK_OUTPUT_INTERVAL;
-    for (int i = 0; i < a.n_sets; i++) {
-        if (gait_file_set(&cfg, a.sets[i], err, sizeof err) != GAIT_OK) {
-            fprintf(stderr, "horse check: %s\n", err);
-            return HORSE_EXIT_BAD_INPUT;
-        }
-    }
-    if (horse_config_check(&cfg, err, sizeof err) != 0) {
-        fprintf(stderr, "horse check: %s: %s\n", a.gait, err);
-        return HORSE_EXIT_BAD_INPUT;
-    }
 
     interrupt_install();
 
