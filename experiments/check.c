@@ -226,19 +226,19 @@ static void print_text(FILE *f, const outcome *o)
             o->log->count, o->first < 0 ? 0 : o->log->count - o->first, o->transient, o->n,
             o->wanted);
     if (o->n > 0) {
-        fprintf(f, "\n%5s %9s %8s %7s %8s %7s %5s", "cycle", "t_start", "duration", "apex",
-                "pitch_td", "speed", "clean");
+        fprintf(f, "\n%5s %9s %8s %7s %8s %7s %5s %6s", "cycle", "t_start", "duration", "apex",
+                "pitch_td", "speed", "clean", "margin");
         for (int i = 0; i < LIMB_COUNT; i++)
             fprintf(f, " %8s", limb_name[i]);
-        fprintf(f, "\n%5s %9s %8s %7s %8s %7s %5s", "", "s", "s", "m", "rad", "m/s", "");
+        fprintf(f, "\n%5s %9s %8s %7s %8s %7s %5s %6s", "", "s", "s", "m", "rad", "m/s", "", "ms");
         for (int i = 0; i < LIMB_COUNT; i++)
             fprintf(f, " %8s", "td s");
         fputc('\n', f);
         for (int k = 0; k < o->n; k++) {
             const stride_record *r = &o->log->strides[o->first + k];
-            fprintf(f, "%5d %9.4f %8.4f %7.4f %8.4f %7.3f %5s", k, r->t_start, r->duration,
+            fprintf(f, "%5d %9.4f %8.4f %7.4f %8.4f %7.3f %5s %6.1f", k, r->t_start, r->duration,
                     r->apex_height, r->pitch_at_touchdown, r->mean_speed,
-                    r->clean ? "yes" : "no");
+                    r->clean ? "yes" : "no", 1e3 * stride_retraction_margin(r));
             for (int i = 0; i < LIMB_COUNT; i++) {
                 if (r->touchdown_time[i] < 0)
                     fprintf(f, " %8s", "-");
@@ -251,7 +251,8 @@ static void print_text(FILE *f, const outcome *o)
             }
             fputc('\n', f);
         }
-        fprintf(f, "(xK: K touchdowns in the cycle; *: touchdown without retraction)\n\n");
+        fprintf(f, "(xK: K touchdowns in the cycle; *: touchdown without retraction;\n"
+                   " margin: shortest retraction start to touchdown over the limbs)\n\n");
     }
     if (o->have_trends) {
         fprintf(f, "trend over %d cycles (least squares, two-sided t test, %d dof):\n", o->n,
@@ -310,7 +311,9 @@ static void print_json(FILE *f, const outcome *o)
         cli_json_number(f, r->pitch_at_touchdown);
         fputs(", \"mean_speed\": ", f);
         cli_json_number(f, r->mean_speed);
-        fprintf(f, ", \"clean\": %s, \"touchdown_time\": [", r->clean ? "true" : "false");
+        fprintf(f, ", \"clean\": %s, \"retraction_margin\": ", r->clean ? "true" : "false");
+        cli_json_number(f, stride_retraction_margin(r));
+        fputs(", \"touchdown_time\": [", f);
         for (int i = 0; i < LIMB_COUNT; i++) {
             if (i)
                 fputs(", ", f);

@@ -32,6 +32,7 @@
 
 /* Fitness. */
 #define TRANSIENT 2.0            /* s, strides that start earlier are not scored */
+#define MARGIN_SCALE 0.02       /* s, retraction margin worth the full bonus of 1 */
 #define SPEED_TOLERANCE 0.02     /* relative speed error that costs nothing */
 #define SPEED_PENALTY 10.0       /* w = 1 / (1 + this * (error - tolerance)) */
 #define EVAL_OUTPUT_INTERVAL 0.004 /* s, sample spacing while scoring */
@@ -94,13 +95,18 @@ void usage_search(FILE *f)
             "\n"
             "Fitness of a candidate, run for S seconds (stopped at a fall), sampled every\n"
             "4 ms:\n"
-            "  fitness = (C + T / S) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
+            "  fitness = (C + T / S + M) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
             "  C  clean strides (each limb one touchdown, from retraction, in gallop\n"
             "     order) that start at t >= 2 s\n"
             "  T  time survived (S if it did not fall)\n"
+            "  M  min(1, m / 20 ms), m the smallest retraction margin (retraction\n"
+            "     start to touchdown, over limbs and the strides after 2 s; 0 if one\n"
+            "     of them is not clean)\n"
             "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
             "     whole run if it ended before 2.5 s)\n"
-            "A clean stride is worth 1 and a run without a fall 1; a speed error beyond\n"
+            "A clean stride is worth 1, a run without a fall 1 and a 20 ms margin 1 (it\n"
+            "ranks the gaits that are all clean, away from touchdown-before-retraction\n"
+            "races that numerical error decides); a speed error beyond\n"
             "2 %% scales the sum down (12 %%: by half). It is a factor, not a subtracted\n"
             "penalty, so that a candidate gains nothing by falling before its speed has\n"
             "drifted. With S <= 2 only survival and speed count.\n"
@@ -206,6 +212,7 @@ typedef struct gene {
 typedef struct eval_result {
     double fitness;
     int clean;                  /* clean strides after TRANSIENT */
+    double margin;              /* s, smallest retraction margin of the strides after TRANSIENT */
     double t_end;               /* s */
     double speed;               /* m/s, the v of the fitness */
 } eval_result;
@@ -338,11 +345,18 @@ static int evaluate(const search *s, const double *x, eval_result *out)
         return 1;
     }
 
-    int clean = 0;
-    for (int i = 0; i < log->count; i++)
-        if (log->strides[i].clean && log->strides[i].t_start >= TRANSIENT)
-            clean++;
+    int clean = 0, scored = 0;
+    double margin = INFINITY;
+    for (int i = 0; i < log->count; i++) {
+        if (log->strides[i].t_start < TRANSIENT)
+            continue;
+        scored++;
+        clean += log->strides[i].clean != 0;
+        margin = fmin(margin, stride_retraction_margin(&log->strides[i]));
+    }
     free(log);
+    if (!scored)
+        margin = 0.0;
 
     double v = r.mean_speed;
     if (ctx.have2 && ctx.tl - ctx.t2 >= 0.5)
@@ -350,11 +364,12 @@ static int evaluate(const search *s, const double *x, eval_result *out)
     double survival = clip(r.t_end / s->eval_time, 0.0, 1.0);
     double err_rel = fabs(v - s->speed) / s->speed;
     double w = 1.0 / (1.0 + SPEED_PENALTY * fmax(0.0, err_rel - SPEED_TOLERANCE));
-    double f = (clean + survival) * w;
+    double f = (clean + survival + clip(margin / MARGIN_SCALE, 0.0, 1.0)) * w;
     if (!isfinite(f))
         f = FITNESS_INVALID;
     out->fitness = f;
     out->clean = clean;
+    out->margin = margin;
     out->t_end = r.t_end;
     out->speed = isfinite(v) ? v : 0.0;
     return 0;
@@ -631,7 +646,8 @@ static int write_checkpoint(const search *s, const char *path, int done, const d
     fprintf(f, "generations_done %d\n", done);
     for (int i = 0; i < s->population; i++) {
         const eval_result *e = &res[i];
-        fprintf(f, "candidate %d %a %d %a %a", i, e->fitness, e->clean, e->t_end, e->speed);
+        fprintf(f, "candidate %d %a %d %a %a %a", i, e->fitness, e->clean, e->margin, e->t_end,
+                e->speed);
         for (int k = 0; k < ng; k++)
             fprintf(f, " %a", pop[(size_t)i * ng + k]);
         fputc('\n', f);
@@ -771,7 +787,8 @@ static int read_checkpoint(const search *s, const char *path, int *done, double 
         if (q == end || c < 0 || c > STRIDE_MAX)
             goto bad;
         e->clean = (int)c;
-        if (!read_double(q, &end, &e->t_end) || !read_double(end, &end, &e->speed))
+        if (!read_double(q, &end, &e->margin) || !read_double(end, &end, &e->t_end) ||
+            !read_double(end, &end, &e->speed))
             goto bad;
         for (int k = 0; k < ng; k++)
             if (!read_double(end, &end, &pop[(size_t)i * ng + k]))
@@ -1212,9 +1229,11 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
     double surv, err_rel, w;
     fitness_terms(s, e, &surv, &err_rel, &w);
     text_add(t,
-             "fitness %.6g = (%d clean strides after %g s + survival %.4f) x speed weight %.4f\n"
-             "  (mean speed %.4f m/s, error %.2f %%)\n",
-             e->fitness, e->clean, TRANSIENT, surv, w, e->speed, 100.0 * err_rel);
+             "fitness %.6g = (%d clean strides after %g s + survival %.4f + margin %.4f)\n"
+             "  x speed weight %.4f (mean speed %.4f m/s, error %.2f %%;\n"
+             "  smallest retraction margin %.1f ms)\n",
+             e->fitness, e->clean, TRANSIENT, surv, clip(e->margin / MARGIN_SCALE, 0.0, 1.0), w,
+             e->speed, 100.0 * err_rel, 1e3 * e->margin);
     text_add(t, "genes:\n");
     for (int k = 0; k < s->n_genes; k++) {
         char lo[64], hi[64];

@@ -203,6 +203,16 @@ int stride_log_sample(const horse_sample *s, void *user)
     return 0;
 }
 
+double stride_retraction_margin(const stride_record *r)
+{
+    if (!r->clean)
+        return 0.0;
+    double m = INFINITY;
+    for (int i = 0; i < LIMB_COUNT; i++)
+        m = fmin(m, r->touchdown_time[i] - r->retract_time[i]);
+    return fmax(m, 0.0);
+}
+
 int stride_log_clean_count(const stride_log *log)
 {
     int n = 0;

@@ -68,6 +68,12 @@ void stride_log_event(int kind, int limb, double t, void *log);
 /* Matches horse_sample_fn with user = the stride_log; never asks to stop. */
 int stride_log_sample(const horse_sample *s, void *log);
 
+/* Retraction margin of a clean stride, s: the shortest time from a limb's
+ * retraction start to its touchdown, over the four limbs. A small margin
+ * means a limb nearly landed before it retracted (an unclean stride one
+ * numerical error away). 0 for a stride that is not clean. */
+double stride_retraction_margin(const stride_record *r);
+
 /* Number of clean strides among the closed ones. */
 int stride_log_clean_count(const stride_log *log);
 
