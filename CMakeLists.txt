@@ -50,6 +50,33 @@ target_include_directories(horse_model PUBLIC
 target_link_libraries(horse_model PUBLIC horse_control ${Simbody_LIBRARIES} m)
 horse_warnings(horse_model)
 
+# The same horse on MuJoCo (model/horse_mujoco.c, docs/mujoco.md): a second,
+# independent engine for cross-checks, plain C. Debian's libmujoco-dev (in
+# the Makefile's DEBIAN_PACKAGES, so CI builds it); on by default when found.
+# Found by header and library: Debian's mujocoConfig.cmake names
+# /usr/include/libqhull_r, which only libqhull-dev provides, and we need
+# neither qhull nor OpenGL.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+    set(HORSE_MUJOCO_FOUND ON)
+else()
+    set(HORSE_MUJOCO_FOUND OFF)
+endif()
+option(HORSE_WITH_MUJOCO "Build the MuJoCo cross-check engine" ${HORSE_MUJOCO_FOUND})
+if(HORSE_WITH_MUJOCO)
+    if(NOT HORSE_MUJOCO_FOUND)
+        message(FATAL_ERROR "HORSE_WITH_MUJOCO: MuJoCo not found (apt-get install libmujoco-dev)")
+    endif()
+    add_library(horse_mujoco STATIC model/horse_mujoco.c)
+    target_include_directories(horse_mujoco PUBLIC
+        ${CMAKE_CURRENT_SOURCE_DIR}/model ${CMAKE_CURRENT_SOURCE_DIR}/control)
+    target_include_directories(horse_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
+    target_link_libraries(horse_mujoco PUBLIC horse_model ${MUJOCO_LIBRARY} Threads::Threads m)
+    target_compile_definitions(horse_mujoco PUBLIC HORSE_WITH_MUJOCO=1)
+    horse_warnings(horse_mujoco)
+endif()
+
 # Experiments: gait files, the command line's subcommands, CSV records.
 # (List new experiment files here; experiments/horse.c is the executable.)
 add_library(horse_experiments STATIC
@@ -75,10 +102,19 @@ add_library(horse_experiments STATIC
     experiments/sweep.c
     experiments/cut.c
     experiments/csv_read.c
-    experiments/table.c)
+    experiments/table.c
+    experiments/gait_metrics.c
+    experiments/precision.c
+    experiments/regress.c)
 target_include_directories(horse_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments)
 target_link_libraries(horse_experiments PUBLIC horse_model PkgConfig::INIH PkgConfig::GSL Threads::Threads m)
+if(HORSE_WITH_MUJOCO)
+    target_link_libraries(horse_experiments PUBLIC horse_mujoco)
+endif()
 horse_warnings(horse_experiments)
+# Named in the output of horse bench, precision and regress.
+target_compile_definitions(horse_experiments PRIVATE
+    HORSE_SIMBODY_VERSION="${Simbody_VERSION}" HORSE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 add_executable(horse experiments/horse.c)
 target_link_libraries(horse PRIVATE horse_experiments)
@@ -120,12 +156,95 @@ set_tests_properties(test_search PROPERTIES LABELS "cli;search" TIMEOUT 120)
 # The committed gait table: each gait passes `horse check` and gallops 60 s.
 # The speeds whose gaits are committed; the table's goal is 5.0 5.2 5.6 6.0
 # 6.4 6.8 7.2 7.4 7.8 m/s (experiments/gaits.sh).
-set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0)
+set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0 6.4)
 add_test(NAME test_gaits
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_GAIT_SPEEDS})
 set_tests_properties(test_gaits PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
 
+# Numerical regression: every gait of tests/reference/results.csv (make reference
+# writes it) reproduces its gait metrics and energy residual within the tolerances
+# horse regress derived when it wrote the file (experiments/regress.c,
+# docs/regression.md). HORSE_REFERENCE_RESULTS and HORSE_REFERENCE_GAITS point it at
+# other gaits.
+set(HORSE_REFERENCE_RESULTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/results.csv CACHE FILEPATH
+    "The results file test_regression checks")
+set(HORSE_REFERENCE_GAITS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits CACHE PATH
+    "Where the gait files of HORSE_REFERENCE_RESULTS are")
+add_test(NAME test_regression
+    COMMAND $<TARGET_FILE:horse> regress ${HORSE_REFERENCE_RESULTS} --gait-dir ${HORSE_REFERENCE_GAITS})
+set_tests_properties(test_regression PROPERTIES LABELS "regression;physics" TIMEOUT 900)
+add_test(NAME test_regress_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_regress_cli.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_regress_cli PROPERTIES LABELS "cli;regression" TIMEOUT 300)
+
+# Tolerance bands against the paper (tests/test_bands.sh states each band and its
+# source). They read the experiments' data in HORSE_BANDS_OUT/data: the script first runs
+# experiments/figures.sh --data-only there, which skips every fresh job, so after
+# `make figures` (figures/out) it reruns nothing. test_known_differences checks that
+# each difference the script lists as known is still there. A sanitizer build keeps its
+# own data, so that its slower binary never replaces the data of make figures.
+if(HORSE_SANITIZE)
+    set(horse_bands_default ${CMAKE_BINARY_DIR}/bands-out)
+else()
+    set(horse_bands_default ${CMAKE_CURRENT_SOURCE_DIR}/figures/out)
+endif()
+set(HORSE_BANDS_OUT ${horse_bands_default} CACHE PATH
+    "Where test_bands reads (and makes, when stale) the experiments' data")
+foreach(mode bands known_differences)
+    if(mode STREQUAL known_differences)
+        set(flag --known)
+    else()
+        set(flag)
+    endif()
+    add_test(NAME test_${mode}
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bands.sh ${flag} $<TARGET_FILE:horse>
+                ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_BANDS_OUT} ${HORSE_GAIT_SPEEDS})
+    set_tests_properties(test_${mode} PROPERTIES LABELS "bands;paper" TIMEOUT 1800
+        RESOURCE_LOCK horse_bands_out)
+endforeach()
+set_tests_properties(test_known_differences PROPERTIES DEPENDS test_bands)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_physics.c)
     horse_c_test(test_physics tests/test_physics.c "physics;model" 900 horse_experiments)
 endif()
+
+# MuJoCo against Simbody: mass properties, the response to a known torque,
+# and the first strides of a gallop (tests/test_mujoco.c).
+if(HORSE_WITH_MUJOCO)
+    add_executable(test_mujoco tests/test_mujoco.c)
+    target_link_libraries(test_mujoco PRIVATE horse_experiments)
+    horse_warnings(test_mujoco)
+    add_test(NAME test_mujoco
+        COMMAND test_mujoco ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/gallop-5.2.ini)
+    set_tests_properties(test_mujoco PROPERTIES LABELS "physics;model;mujoco" TIMEOUT 600)
+endif()
+
+# Periodic orbits and Floquet multipliers (horse orbit, docs/orbit.md): the
+# generic multiple-shooting solver (experiments/shooting.c, no Simbody) solves
+# its Newton systems with UMFPACK and takes eigenvalues with LAPACKE's dgeev.
+# Debian's SuiteSparse has no CMake or pkg-config file: found by header and
+# library.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+add_library(horse_shooting STATIC experiments/shooting.c)
+target_include_directories(horse_shooting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments)
+target_include_directories(horse_shooting PRIVATE ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(horse_shooting PUBLIC
+    ${UMFPACK_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} PkgConfig::LAPACKE m)
+horse_warnings(horse_shooting)
+target_sources(horse_experiments PRIVATE experiments/orbit.c)
+target_link_libraries(horse_experiments PUBLIC horse_shooting)
+
+# (a) the solver on flows with a known cycle; (b) every committed gait has a
+# converged orbit with all non-trivial multipliers inside the unit circle,
+# and (c) a run started from the orbit's --write-start file stays on it.
+horse_c_test(test_shooting tests/test_shooting.c "unit;orbit" 60 horse_shooting)
+add_test(NAME test_orbit
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_orbit.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_GAIT_SPEEDS})
+set_tests_properties(test_orbit PROPERTIES LABELS "gaits;orbit" TIMEOUT 3600)

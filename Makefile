@@ -6,9 +6,15 @@ BUILD_ASAN ?= build-asan
 JOBS       ?= 2
 
 DEBIAN_PACKAGES := libsimbody-dev libsuitesparse-dev gnuplot-nox libinih-dev \
-                   libgsl-dev liblapacke-dev cmake g++ pkg-config
+                   libgsl-dev liblapacke-dev libmujoco-dev cmake g++ pkg-config
 
-.PHONY: all deps test asan figures bench gaits clean
+# The report (make paper): pdflatex with booktabs, longtable, hyperref, installed
+# without their recommended packages (about 265 MB on Debian 12).
+PAPER_PACKAGES := texlive-latex-base texlive-latex-recommended
+# Where make figures writes and make paper reads the figures and tables.
+FIGURES_OUT ?= figures/out
+
+.PHONY: all deps test asan figures bench gaits clean paper paper-deps
 
 all: deps
 	cmake -S . -B $(BUILD)
@@ -29,8 +35,8 @@ deps:
 	    echo "deps: missing:$$missing"; \
 	    echo "deps: $${sudo:+$$sudo }apt-get update"; \
 	    $$sudo apt-get update || exit 1; \
-	    echo "deps: $${sudo:+$$sudo }apt-get install -y$$missing"; \
-	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y $$missing || exit 1; \
+	    echo "deps: $${sudo:+$$sudo }apt-get install -y $(APT_FLAGS)$$missing"; \
+	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y $(APT_FLAGS) $$missing || exit 1; \
 	fi
 
 test: all
@@ -44,18 +50,40 @@ asan: deps
 
 figures: all
 	@if [ -f experiments/figures.sh ]; then \
-	    bash experiments/figures.sh; \
+	    HORSE=$(BUILD)/horse OUT=$(FIGURES_OUT) bash experiments/figures.sh; \
 	else \
 	    echo "figures: no figure exists yet (experiments/figures.sh is not written); nothing was made"; \
 	fi
 
+# BENCH_GAIT: the gallop timed (the paper's 6.8 m/s); BENCH_FLAGS=--figures also
+# times experiments/figures.sh --force (long: it redoes every figure).
+BENCH_GAIT ?= experiments/gaits/gallop-6.8.ini
+BENCH_FLAGS ?=
 bench: all
-	$(BUILD)/horse bench --json-out $(BUILD)/bench.json
+	$(BUILD)/horse bench $(BENCH_GAIT) --all $(BENCH_FLAGS) --json-out $(BUILD)/bench.json
+
+# tests/reference/results.csv, what test_regression checks: the gait metrics and
+# energy residual of every committed gait with tolerances (docs/regression.md).
+# Rerun it after a deliberate change of the model, the numerics or the gaits.
+REFERENCE_GAITS ?= $(sort $(wildcard experiments/gaits/gallop-*.ini))
+REFERENCE_RESULTS ?= tests/reference/results.csv
+.PHONY: reference
+reference: all
+	$(BUILD)/horse regress --write $(REFERENCE_RESULTS) $(REFERENCE_GAITS)
 
 # The gait search at every speed of the paper (hours; resumable: rerun it to
 # continue). Never part of test or figures. See docs/search.md.
 gaits: all
 	HORSE=$(BUILD)/horse bash experiments/gaits.sh
 
+# The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
+# figures and tables of make figures (FIGURES_OUT). See paper/README.md.
+paper-deps:
+	@$(MAKE) --no-print-directory deps DEBIAN_PACKAGES="$(PAPER_PACKAGES)" \
+	    APT_FLAGS=--no-install-recommends
+
+paper: paper-deps figures
+	HORSE=$(BUILD)/horse FIGURES_OUT=$(FIGURES_OUT) bash paper/build.sh
+
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN)
+	rm -rf $(BUILD) $(BUILD_ASAN) paper/build

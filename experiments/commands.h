@@ -56,4 +56,15 @@ void usage_cut(FILE *f);
 int cmd_table(int argc, char **argv);
 void usage_table(FILE *f);
 
+/* The gallop's exact limit cycle and its Floquet multipliers (docs/orbit.md). */
+int cmd_orbit(int argc, char **argv);
+void usage_orbit(FILE *f);
+
+/* Numerics: the work-precision study and the numerical regression check. */
+int cmd_precision(int argc, char **argv);
+void usage_precision(FILE *f);
+
+int cmd_regress(int argc, char **argv);
+void usage_regress(FILE *f);
+
 #endif

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make figures: every figure and table of the reproduction from the committed gait table.
 #
-#   HORSE=build/horse bash experiments/figures.sh [--jobs N] [--force] [--list]
+#   HORSE=build/horse bash experiments/figures.sh [--jobs N] [--force] [--list] [--data-only]
 #
 # Builds nothing. Runs the experiments of experiments/ (horse phases, sequence, disturb,
 # sweep, cut; then horse table) on the committed gaits experiments/gaits/gallop-U.ini, then
@@ -13,15 +13,20 @@
 # - Independent jobs run in parallel, at most --jobs (default: nproc) at a time; every
 #   horse command is single-threaded.
 # - Resumable: a job is skipped ("fresh") when its output is newer than every input (its
-#   gait files, the binary, the scripts and reference data it reads); --force redoes all.
+#   gait files, the binary, the scripts and reference data it reads) and was made by the
+#   same command (kept in logs/NAME.cmd); --force redoes all.
 # - Deterministic: the simulations are; PDFs get SOURCE_DATE_EPOCH (default 0) as their
 #   date.
 # - A missing gait file, a failing job or a missing tool stops it with a message and a
 #   non-zero exit status (the log of the failed job is shown).
+# - --data-only: only the experiments' data the tables and tests/test_bands.sh read (cut,
+#   phases and sweep of every gait; disturb of DISTURB_GAIT if its file exists); no
+#   sequence, tables or figures, and FIG_GAIT need not exist.
 #
 # Environment: HORSE (default build/horse), JOBS (default nproc), SPEEDS (default the
 # paper's nine speeds of make gaits), FIG_GAIT (the gait of Figs. 2-6, default
-# gallop-6.8), DISTURB_GAIT (Fig. 7, default gallop-6.8: the paper's 6.8 m/s).
+# gallop-6.8), DISTURB_GAIT (Fig. 7, default gallop-6.8: the paper's 6.8 m/s), GAIT_DIR
+# (where the gallop-U.ini files are, default experiments/gaits), OUT (default figures/out).
 set -uo pipefail
 
 cd "$(dirname "$0")/.." || exit 1
@@ -32,17 +37,18 @@ JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 SPEEDS=${SPEEDS:-"5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"}
 FIG_GAIT=${FIG_GAIT:-gallop-6.8}
 DISTURB_GAIT=${DISTURB_GAIT:-gallop-6.8}
-GAIT_DIR=experiments/gaits
-OUT=figures/out
+GAIT_DIR=${GAIT_DIR:-experiments/gaits}
+OUT=${OUT:-figures/out}
 DATA=$OUT/data
 TABLES=$OUT/tables
 LOGS=$OUT/logs
 FORCE=0
 LIST_ONLY=0
+DATA_ONLY=0
 export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-0}
 
 usage() {
-    sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -51,6 +57,7 @@ while [ $# -gt 0 ]; do
     --jobs=*) JOBS=${1#--jobs=}; shift ;;
     --force) FORCE=1; shift ;;
     --list) LIST_ONLY=1; shift ;;
+    --data-only) DATA_ONLY=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "figures: unknown option '$1'" >&2; usage >&2; exit 2 ;;
     esac
@@ -84,13 +91,15 @@ if [ ${#missing[@]} -gt 0 ]; then
     echo "figures: (make gaits searches them; SPEEDS=... selects fewer speeds)" >&2
     exit 1
 fi
-for g in "$FIG_GAIT" "$DISTURB_GAIT"; do
-    [ -f "$GAIT_DIR/$g.ini" ] || die "$GAIT_DIR/$g.ini (FIG_GAIT / DISTURB_GAIT) does not exist"
-done
-case " ${GAITS[*]} " in
-*" $GAIT_DIR/$FIG_GAIT.ini "*) ;;
-*) die "FIG_GAIT=$FIG_GAIT is not among the speeds SPEEDS=\"$SPEEDS\"" ;;
-esac
+if [ $DATA_ONLY = 0 ]; then
+    for g in "$FIG_GAIT" "$DISTURB_GAIT"; do
+        [ -f "$GAIT_DIR/$g.ini" ] || die "$GAIT_DIR/$g.ini (FIG_GAIT / DISTURB_GAIT) does not exist"
+    done
+    case " ${GAITS[*]} " in
+    *" $GAIT_DIR/$FIG_GAIT.ini "*) ;;
+    *) die "FIG_GAIT=$FIG_GAIT is not among the speeds SPEEDS=\"$SPEEDS\"" ;;
+    esac
+fi
 
 mkdir -p "$DATA/phases" "$DATA/sweep" "$DATA/cut" "$DATA/sequence" "$DATA/disturb" \
     "$TABLES" "$LOGS" || die "cannot create $OUT"
@@ -120,9 +129,24 @@ for g in "${GAITS[@]}"; do
     add_job "cut $s" "$DATA/cut/$s.csv" "$g $HORSE" \
         "$HORSE cut $g --out $DATA/cut/$s.csv"
 done
+if [ $DATA_ONLY = 0 ] || [ -f "$GAIT_DIR/$DISTURB_GAIT.ini" ]; then
 add_job "disturb $DISTURB_GAIT" "$DATA/disturb/$DISTURB_GAIT/disturb_summary.csv" \
     "$GAIT_DIR/$DISTURB_GAIT.ini $HORSE" \
     "$HORSE disturb $GAIT_DIR/$DISTURB_GAIT.ini --out $DATA/disturb/$DISTURB_GAIT"
+fi
+# The work-precision study of the integrators (horse precision; docs/figures.md):
+# PRECISION_GAITS, gait stems, default gallop-5.2 and FIG_GAIT; a few minutes each.
+if [ -z "${PRECISION_GAITS:-}" ]; then
+    PRECISION_GAITS=gallop-5.2
+    [ "$FIG_GAIT" = gallop-5.2 ] || PRECISION_GAITS+=" $FIG_GAIT"
+fi
+if [ $DATA_ONLY = 0 ]; then
+    for s in $PRECISION_GAITS; do
+        [ -f "$GAIT_DIR/$s.ini" ] || die "$GAIT_DIR/$s.ini (PRECISION_GAITS) does not exist"
+        add_job "precision $s" "$DATA/precision/$s.csv" "$GAIT_DIR/$s.ini $HORSE" \
+            "$HORSE precision $GAIT_DIR/$s.ini --out $DATA/precision"
+    done
+fi
 for g in "${GAITS[@]}"; do
     s=$(stem "$g")
     add_job "phases $s" "$DATA/phases/$s/phases_cycles.csv" "$g $HORSE" \
@@ -130,6 +154,7 @@ for g in "${GAITS[@]}"; do
     add_job "sweep $s" "$DATA/sweep/$s.csv" "$g $HORSE" \
         "$HORSE sweep $g --out $DATA/sweep/$s.csv"
 done
+[ $DATA_ONLY = 1 ] ||
 add_job "sequence $FIG_GAIT" "$DATA/sequence/$FIG_GAIT/animation_segments.csv" \
     "$GAIT_DIR/$FIG_GAIT.ini $HORSE" \
     "$HORSE sequence $GAIT_DIR/$FIG_GAIT.ini --out $DATA/sequence/$FIG_GAIT"
@@ -171,7 +196,14 @@ add_job "fig6 animation" "$OUT/fig6_animation.gif" "figures/fig6_animation.gp $G
 add_job "fig7" "$OUT/fig7_disturbance.png" "figures/fig7_disturbance.gp $GP_COMMON figures/ref/fig7_disturbance.csv $DATA/disturb/$DISTURB_GAIT/disturb_summary.csv" "$(gp_cmd figures/fig7_disturbance.gp $OUT/fig7_disturbance.pdf)"
 add_job "fig8" "$OUT/fig8_stride.png" "figures/fig8_stride.gp $GP_COMMON figures/ref/fig8a_heglund.csv figures/ref/fig8a_wickler.csv figures/ref/fig8b_alexander.csv figures/ref/paper_model.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig8_stride.gp $OUT/fig8_stride.pdf)"
 add_job "fig9" "$OUT/fig9_cost.png" "figures/fig9_cost.gp $GP_COMMON figures/ref/fig9_horse_cost.csv figures/ref/table1_co.csv figures/ref/table2_co.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig9_cost.gp $OUT/fig9_cost.pdf)"
+prec_inputs="figures/fig_precision.gp $GP_COMMON"
+for s in $PRECISION_GAITS; do prec_inputs+=" $DATA/precision/$s.csv"; done
+add_job "fig precision" "$OUT/fig_precision.png" "$prec_inputs" "gnuplot -e \"data='$DATA'; out='$OUT'; precision_gaits='$PRECISION_GAITS'\" figures/fig_precision.gp && pdf_date $OUT/fig_precision.pdf"
 N_ALL=${#J_NAME[@]}
+if [ $DATA_ONLY = 1 ]; then
+    N_TABLE=$N_SIM
+    N_ALL=$N_SIM
+fi
 
 if [ $LIST_ONLY = 1 ]; then
     for ((k = 0; k < N_ALL; k++)); do
@@ -180,11 +212,19 @@ if [ $LIST_ONLY = 1 ]; then
     exit 0
 fi
 
-# Up to date: the target exists and is newer than every input.
+# Up to date: the target exists and is newer than every input, and the job's last
+# successful command (LOGS/NAME.cmd) is this one (so another GAIT_DIR, SPEEDS or gait
+# counts as a change).
+job_log() {
+    echo "$LOGS/$(echo "${J_NAME[$1]}" | tr ' ' '_').log"
+}
 fresh() {
-    local target=$1 inputs=$2 f
+    local target=$1 inputs=$2 k=$3 f stamp
     [ $FORCE = 0 ] || return 1
     [ -f "$target" ] || return 1
+    stamp=$(job_log "$k")
+    stamp=${stamp%.log}.cmd
+    [ -f "$stamp" ] && [ "$(cat "$stamp")" = "${J_CMD[k]}" ] || return 1
     for f in $inputs; do
         [ -e "$f" ] || return 1
         [ "$target" -nt "$f" ] || return 1
@@ -264,6 +304,7 @@ reap() {
         FAILED+=" [${J_NAME[k]}]"
     else
         DONE=$((DONE + 1))
+        printf '%s\n' "${J_CMD[k]}" >"${log%.log}.cmd"
         say "done   ${J_NAME[k]} ($((SECONDS - ${JOB_T0[$k]})) s)"
     fi
     status_line
@@ -274,7 +315,7 @@ run_range() {
     local from=$1 to=$2 k f
     for ((k = from; k < to; k++)); do
         [ -z "$FAILED" ] || break
-        if fresh "${J_TARGET[k]}" "${J_INPUTS[k]}"; then
+        if fresh "${J_TARGET[k]}" "${J_INPUTS[k]}" "$k"; then
             SKIPPED=$((SKIPPED + 1))
             say "fresh  ${J_NAME[k]}"
             continue
@@ -305,6 +346,7 @@ run_range "$N_TABLE" "$N_ALL"
 
 # ------------------------------------------------------------ summary
 echo "figures: $DONE jobs run, $SKIPPED up to date, $((SECONDS - T0)) s"
+[ $DATA_ONLY = 0 ] || exit 0
 echo "figures:"
 for f in "$OUT"/fig*.pdf "$OUT"/fig*.png "$OUT"/fig*.gif "$TABLES"/*.csv "$TABLES"/*.tex; do
     [ -f "$f" ] && printf '  %-48s %8d bytes\n' "$f" "$(stat -c %s "$f")"

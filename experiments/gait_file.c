@@ -181,12 +181,94 @@ const gait_param *gait_param_find(const char *section, const char *key)
     return NULL;
 }
 
+/* ------------------------------------------------------- [state] table */
+
+/* The optional full initial state. Not part of gait_params(): it is no
+ * parameter (no default worth listing, never searched), and keeping it out
+ * leaves `horse params`, the search's config fingerprint and the tables as
+ * they were. Either every key is given or none. */
+static const char *const phase_names[] = {
+    [PHASE_SWING] = "swing",
+    [PHASE_RETRACT] = "retract",
+    [PHASE_HOLD] = "hold",
+    [PHASE_STANCE] = "stance",
+    NULL
+};
+
+#define SDBL(key, member, lo, hi, unit, doc) \
+    { "state", key, OFF(state.member), GP_DOUBLE, lo, hi, 0, 0, NULL, unit, doc }
+#define SINT(key, member, lo, hi, doc) \
+    { "state", key, OFF(state.member), GP_INT, lo, hi, 0, 0, NULL, "", doc }
+#define SPHASE(key, member, doc) \
+    { "state", key, OFF(state.member), GP_ENUM, 0, 0, 0, 0, phase_names, "", doc }
+#define BIG 1e6
+
+#define LIMB_Q(nm, L) \
+    SDBL("angle_" nm, q[HQ_ANGLE + (L)], -10, 10, "rad", nm " limb angle relative to its trunk segment, + protracted"), \
+    SDBL("length_" nm, q[HQ_LENGTH + (L)], 0, 3, "m", nm " leg length")
+#define LIMB_U(nm, L) \
+    SDBL("angle_rate_" nm, u[HQ_ANGLE + (L)], -1e4, 1e4, "rad/s", nm " limb angle rate"), \
+    SDBL("length_rate_" nm, u[HQ_LENGTH + (L)], -1e4, 1e4, "m/s", nm " leg length rate")
+#define LIMB_D(nm, L) \
+    SPHASE("phase_" nm, ctrl.phase[L], nm " controller phase: swing, retract, hold or stance"), \
+    SDBL("t_off_" nm, ctrl.t_off[L], -BIG, BIG, "s", nm " time its stance foot left the ground; < 0 while in it"), \
+    SDBL("t_retract_" nm, ctrl.t_retract[L], -BIG, BIG, "s", nm " last retraction start (bookkeeping)"), \
+    SINT("n_retract_" nm, ctrl.n_retract[L], 0, 1000000000, nm " retractions so far (bookkeeping)"), \
+    SINT("contact_" nm, contact[L], 0, 1, nm " foot in the ground (raw contact)"), \
+    SDBL("anchor_x_" nm, anchor_x[L], -BIG, BIG, "m", nm " touchdown point of the foot while in contact")
+
+static const gait_param state_table[] = {
+    SDBL("pitch", q[HQ_PITCH], -10, 10, "rad", "body pitch, + nose up"),
+    SDBL("x", q[HQ_X], -BIG, BIG, "m", "back pin, forward"),
+    SDBL("z", q[HQ_Z], -10, 10, "m", "back pin, up"),
+    SDBL("back_angle", q[HQ_BACK], -10, 10, "rad", "rump relative to the body"),
+    SDBL("neck_angle", q[HQ_NECK], -10, 10, "rad", "neck/head relative to the body"),
+    LIMB_Q("hind1", LIMB_HIND1), LIMB_Q("hind2", LIMB_HIND2),
+    LIMB_Q("fore1", LIMB_FORE1), LIMB_Q("fore2", LIMB_FORE2),
+    SDBL("pitch_rate", u[HQ_PITCH], -1e4, 1e4, "rad/s", "body pitch rate"),
+    SDBL("vx", u[HQ_X], -1e3, 1e3, "m/s", "back pin velocity, forward"),
+    SDBL("vz", u[HQ_Z], -1e3, 1e3, "m/s", "back pin velocity, up"),
+    SDBL("back_rate", u[HQ_BACK], -1e4, 1e4, "rad/s", "back angle rate"),
+    SDBL("neck_rate", u[HQ_NECK], -1e4, 1e4, "rad/s", "neck angle rate"),
+    LIMB_U("hind1", LIMB_HIND1), LIMB_U("hind2", LIMB_HIND2),
+    LIMB_U("fore1", LIMB_FORE1), LIMB_U("fore2", LIMB_FORE2),
+    LIMB_D("hind1", LIMB_HIND1), LIMB_D("hind2", LIMB_HIND2),
+    LIMB_D("fore1", LIMB_FORE1), LIMB_D("fore2", LIMB_FORE2),
+    SINT("hind1_extended", ctrl.hind1_extended, 0, 1, "hind1 lengthened for landing this swing"),
+    SINT("hind1_clock_armed", ctrl.hind1_clock_armed, 0, 1, "the hind1 clock is armed"),
+    SDBL("hind1_clock_time", ctrl.hind1_clock_time, -BIG, BIG, "s", "firing time of the hind1 clock"),
+    SINT("fore1_clock_armed", ctrl.fore1_clock_armed, 0, 1, "the fore1 clock is armed"),
+    SDBL("fore1_clock_time", ctrl.fore1_clock_time, -BIG, BIG, "s", "firing time of the fore1 clock"),
+    SINT("hind2_trigger_armed", ctrl.hind2_trigger_armed, 0, 1, "the hind2 feedback trigger is armed"),
+    SINT("fore2_trigger_armed", ctrl.fore2_trigger_armed, 0, 1, "the fore2 feedback trigger is armed"),
+    SINT("ground_stage", ground_stage, 0, 2, "ground change: 0 pending, 1 waiting for an aerial phase, 2 done"),
+};
+
+#define N_STATE (sizeof state_table / sizeof state_table[0])
+
+const gait_param *gait_state_params(size_t *count)
+{
+    if (count)
+        *count = N_STATE;
+    return state_table;
+}
+
+static const gait_param *state_param_find(const char *key)
+{
+    for (size_t i = 0; i < N_STATE; i++)
+        if (strcmp(state_table[i].key, key) == 0)
+            return &state_table[i];
+    return NULL;
+}
+
+#define KNOWN_SECTIONS "gait, controller, model, ground, start, sim, state"
+
 static int known_section(const char *name)
 {
     for (int i = 0; gait_sections[i]; i++)
         if (strcmp(gait_sections[i], name) == 0)
             return 1;
-    return 0;
+    return strcmp(name, "state") == 0;
 }
 
 static double *dfield(const gait_param *p, horse_config *c)
@@ -349,6 +431,7 @@ typedef struct parse_ctx {
     size_t msglen;
     horse_config *c;
     int seen[N_PARAMS];         /* line a key was first given, 0: not yet */
+    int state_seen[N_STATE];    /* the same for [state] */
 } parse_ctx;
 
 /* Record the first error only: the reader and handler see lines in order. */
@@ -413,8 +496,7 @@ static char *read_line(char *str, int num, void *stream)
             memcpy(name, str + 1, n);
             name[n] = '\0';
             if (!known_section(name))
-                fail(x, GAIT_ERR_SECTION,
-                     "[%s]: unknown section (known: gait, controller, model, ground, start, sim)",
+                fail(x, GAIT_ERR_SECTION, "[%s]: unknown section (known: " KNOWN_SECTIONS ")",
                      name);
         }
     }
@@ -432,18 +514,22 @@ static int on_value(void *user, const char *section, const char *name, const cha
     if (!known_section(section))
         return 0;                     /* already reported at its header */
 
-    const gait_param *p = gait_param_find(section, name);
+    int in_state = strcmp(section, "state") == 0;
+    const gait_param *p = in_state ? state_param_find(name) : gait_param_find(section, name);
     if (!p) {
-        fail(x, GAIT_ERR_KEY, "[%s] %s: unknown key (`horse params` lists them)", section, name);
+        fail(x, GAIT_ERR_KEY,
+             in_state ? "[%s] %s: unknown key (docs/orbit.md lists the state keys)"
+                      : "[%s] %s: unknown key (`horse params` lists them)",
+             section, name);
         return 0;
     }
-    size_t i = (size_t)(p - table);
-    if (x->seen[i]) {
+    int *seen = in_state ? &x->state_seen[p - state_table] : &x->seen[p - table];
+    if (*seen) {
         fail(x, GAIT_ERR_DUPLICATE, "[%s] %s: given twice (first on line %d)", section, name,
-             x->seen[i]);
+             *seen);
         return 0;
     }
-    x->seen[i] = x->lineno;
+    *seen = x->lineno;
 
     char why[300];
     int rc = gait_param_parse(p, x->c, value, why, sizeof why);
@@ -502,6 +588,22 @@ int gait_file_read(const char *path, horse_config *c, char *err, size_t errlen)
             return GAIT_ERR_MISSING;
         }
     }
+    /* [state]: all or nothing, so a run never starts from a half-given state. */
+    size_t given = 0;
+    for (size_t i = 0; i < N_STATE; i++)
+        given += x.state_seen[i] != 0;
+    if (given > 0) {
+        for (size_t i = 0; i < N_STATE; i++) {
+            if (!x.state_seen[i]) {
+                snprintf(err, errlen,
+                         "%s: [state] %s: missing (a [state] section must give every state key)",
+                         path, state_table[i].key);
+                return GAIT_ERR_MISSING;
+            }
+        }
+        c->state_given = 1;
+        c->state.t = 0.0;
+    }
     return GAIT_OK;
 }
 
@@ -542,10 +644,27 @@ int gait_file_set(horse_config *c, const char *assignment, char *err, size_t err
         return GAIT_ERR_SYNTAX;
     }
     if (!known_section(section)) {
-        snprintf(err, errlen,
-                 "--set: [%s]: unknown section (known: gait, controller, model, ground, start, sim)",
+        snprintf(err, errlen, "--set: [%s]: unknown section (known: " KNOWN_SECTIONS ")",
                  section);
         return GAIT_ERR_SECTION;
+    }
+    if (strcmp(section, "state") == 0) {
+        const gait_param *sp = state_param_find(key);
+        if (!sp) {
+            snprintf(err, errlen, "--set: [state] %s: unknown key (docs/orbit.md lists them)",
+                     key);
+            return GAIT_ERR_KEY;
+        }
+        if (!c->state_given) {
+            snprintf(err, errlen,
+                     "--set: [state] %s: the gait has no [state] section to change", key);
+            return GAIT_ERR_SECTION;
+        }
+        char why[300];
+        int rc = gait_param_parse(sp, c, value, why, sizeof why);
+        if (rc != GAIT_OK)
+            snprintf(err, errlen, "--set: [state] %s: %s", key, why);
+        return rc;
     }
     const gait_param *p = gait_param_find(section, key);
     if (!p) {
@@ -597,6 +716,18 @@ static int write_body(FILE *f, const horse_config *c, const char *comment)
                 fprintf(f, "%s[%s]\n", k ? "\n" : "", p->section);
                 header = 1;
             }
+            char v[64];
+            gait_param_format(p, c, v, sizeof v);
+            if (p->unit[0])
+                fprintf(f, "%s = %s ; %s\n", p->key, v, p->unit);
+            else
+                fprintf(f, "%s = %s\n", p->key, v);
+        }
+    }
+    if (c->state_given) {
+        fprintf(f, "\n[state]\n");
+        for (size_t i = 0; i < N_STATE; i++) {
+            const gait_param *p = &state_table[i];
             char v[64];
             gait_param_format(p, c, v, sizeof v);
             if (p->unit[0])

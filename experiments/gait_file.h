@@ -12,6 +12,8 @@
  *   [ground]      horse_ground_params
  *   [start]       horse_start_params
  *   [sim]         horse_sim_options (integrator and drive by name)
+ *   [state]       optional: a full initial state (horse_config.state; every
+ *                 key or none; see gait_state_params and docs/orbit.md)
  *
  * Error messages have the form
  *   FILE:LINE: [section] key: what is wrong (allowed range ... unit)
@@ -65,6 +67,13 @@ const gait_param *gait_params(size_t *count);
 
 /* NULL if unknown. */
 const gait_param *gait_param_find(const char *section, const char *key);
+
+/* The keys of the optional [state] section (horse_config.state): kept out of
+ * gait_params() and `horse params`. A file that has the section must give
+ * every key; reading it sets state_given (and state.t = 0), writing a
+ * config with state_given writes it. --set state.KEY=V changes one key of a
+ * gait that has the section. */
+const gait_param *gait_state_params(size_t *count);
 
 /* Names of the sections in file order, NULL-terminated. */
 extern const char *const gait_sections[];

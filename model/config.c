@@ -80,6 +80,21 @@ void horse_default_config(horse_config *c)
     c->sim.drive = DRIVE_GALLOP;
 
     control_default_params(&c->control);
+
+    /* No full initial state: runs start airborne from c->start. Set field by
+     * field (no memset): the gait-file tests tell set bytes from padding. */
+    c->state_given = 0;
+    c->state.t = 0.0;
+    for (int i = 0; i < HORSE_NQ; i++) {
+        c->state.q[i] = 0.0;
+        c->state.u[i] = 0.0;
+    }
+    control_init(&c->control, &c->state.ctrl, 0.0);
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        c->state.contact[i] = 0;
+        c->state.anchor_x[i] = 0.0;
+    }
+    c->state.ground_stage = 0;
     /* A hand-set gait at 5.2 m/s (prototype study); searches replace it. */
     c->gait.speed = 5.2;
     c->gait.aerial_angle[LIMB_HIND1] = 0.229;

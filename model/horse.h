@@ -88,6 +88,30 @@ typedef struct horse_sim_options {
     int drive;                      /* enum horse_drive */
 } horse_sim_options;
 
+/* A full snapshot of the simulated state: everything a run needs to go on
+ * from it (the energy book is not part of it: it restarts at zero).
+ * Coordinates in this project's own order (enum horse_coordinate), not
+ * Simbody's; u[i] is the time derivative of q[i]. Absolute times in ctrl
+ * (clock firing times, t_off, t_retract) are on the same clock as t. */
+enum horse_coordinate {
+    HQ_PITCH,                       /* rad, body segment pitch, + nose up */
+    HQ_X, HQ_Z,                     /* m, back pin in the ground frame (x is cyclic) */
+    HQ_BACK, HQ_NECK,               /* rad, back and neck angles */
+    HQ_ANGLE,                       /* + limb: rad, limb angle relative to its trunk segment */
+    HQ_LENGTH = HQ_ANGLE + LIMB_COUNT, /* + limb: m, leg length */
+    HORSE_NQ = HQ_LENGTH + LIMB_COUNT  /* 13 */
+};
+
+typedef struct horse_state {
+    double t;                       /* s */
+    double q[HORSE_NQ];             /* m, rad (enum horse_coordinate) */
+    double u[HORSE_NQ];             /* m/s, rad/s */
+    horse_control_state ctrl;       /* the controller's discrete state */
+    int contact[LIMB_COUNT];        /* raw foot contact (1: the foot is in the ground) */
+    double anchor_x[LIMB_COUNT];    /* m, touchdown point of a foot in contact */
+    int ground_stage;               /* 0 change pending, 1 waiting for an aerial phase, 2 changed */
+} horse_state;
+
 typedef struct horse_config {
     horse_gait gait;
     horse_control_params control;
@@ -95,6 +119,12 @@ typedef struct horse_config {
     horse_ground_params ground;
     horse_start_params start;
     horse_sim_options sim;
+    /* Optional full initial state (the gait file's [state] section, e.g.
+     * written by `horse orbit --write-start`). state_given = 0, the default:
+     * the run starts airborne from [start] as always. 1: the run starts from
+     * state (its t is taken as 0) and [start] is ignored. */
+    int state_given;
+    horse_state state;
 } horse_config;
 
 /* One output sample. */
@@ -175,6 +205,39 @@ typedef struct horse_mass_report {
 void horse_sim_mass_report(horse_sim *sim, horse_mass_report *out);
 
 const char *horse_status_name(int status);
+
+/* ---------------------------------------------------------------------
+ * Stepping from a given state (periodic orbits, experiments on one cycle).
+ * horse_sim_run is unaffected by these. */
+
+/* The state a run starts from, at t = 0. */
+void horse_sim_initial_state(horse_sim *sim, horse_state *out);
+
+enum horse_until {
+    HORSE_UNTIL_TIME,               /* run for the whole duration */
+    HORSE_UNTIL_HIND1_TOUCHDOWN     /* stop at the next hind1 touchdown (or at the duration) */
+};
+
+/* Integrate from `from` (at from->t) for `duration` s, or until the next
+ * hind1 touchdown has been handled. The integrator (cfg.sim) lands exactly on
+ * the end time, without interpolation. The end state goes to *to (may be
+ * NULL). The controller applies any transition already due in `from` first
+ * (none, for a snapshot taken by this function). on_event (may be NULL) gets
+ * the usual events plus HORSE_EV_DISCRETE for every other discrete change.
+ * Falls are checked at the end only. Returns and stores in out->status
+ * HORSE_COMPLETED (duration reached), HORSE_STOPPED (hind1 touched down),
+ * HORSE_FELL or HORSE_FAILED, with a reason. */
+int horse_sim_advance(horse_sim *sim, const horse_state *from, double duration, int until,
+                      horse_state *to, horse_event_fn on_event, void *user, horse_result *out);
+
+/* Event kind reported by horse_sim_advance only, with limb -1: a controller
+ * or ground-change event was handled (besides whatever of the other kinds it
+ * also reports), so a caller sees the time of every discrete change. */
+#define HORSE_EV_DISCRETE 4
+
+/* The sample of a state: positions, velocities, contacts, phases, ground
+ * forces and efforts (the energy book fields are zero except the energies). */
+void horse_sim_describe(horse_sim *sim, const horse_state *s, horse_sample *out);
 
 #ifdef __cplusplus
 }

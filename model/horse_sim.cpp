@@ -85,11 +85,17 @@ struct horse_sim {
     // after realizeModel); reading them directly avoids Simbody's lookups.
     int qi_hip[LIMB_COUNT], qi_leg[LIMB_COUNT], qi_back, qi_neck;
     int ui_hip[LIMB_COUNT], ui_leg[LIMB_COUNT], ui_back, ui_neck;
+    int qi_body, ui_body;          // first of the Planar's (pitch, x, z)
     State initial;
 
-    // Run-time hooks, valid during horse_sim_run only.
+    // Run-time hooks, valid during horse_sim_run and horse_sim_advance only.
     horse_event_fn on_event = nullptr;
     void *user = nullptr;
+    // horse_sim_advance only: report every controller/ground event, and
+    // stop at the next hind1 touchdown (hit_hind1 records that it came).
+    bool report_all = false;
+    bool stop_at_hind1 = false;
+    mutable bool hit_hind1 = false;
 
     const Discrete &disc(const State &s) const
     {
@@ -249,7 +255,7 @@ public:
         double z = h_->foot(s, limb_)[1];
         return touchdown_ ? -z : z;
     }
-    void handleEvent(State &s, Real, bool &) const override
+    void handleEvent(State &s, Real, bool &terminate) const override
     {
         h_->system.realize(s, Stage::Velocity);
         Discrete before = h_->disc(s);
@@ -267,6 +273,10 @@ public:
             h_->on_event(touchdown_ ? HORSE_EV_TOUCHDOWN : HORSE_EV_LIFTOFF, limb_, s.getTime(), h_->user);
         (void)before;
         h_->settle(s, s.getTime());
+        if (touchdown_ && limb_ == LIMB_HIND1 && h_->stop_at_hind1) {
+            h_->hit_hind1 = true;
+            terminate = true;
+        }
     }
 
 private:
@@ -299,6 +309,8 @@ public:
     {
         h_->upd_disc(s).events++;
         h_->settle(s, s.getTime());
+        if (h_->report_all && h_->on_event)
+            h_->on_event(HORSE_EV_DISCRETE, -1, s.getTime(), h_->user);
     }
 
 private:
@@ -327,6 +339,8 @@ public:
         d.events++;
         d.ground_stage = 1;
         h_->settle(s, s.getTime());
+        if (h_->report_all && h_->on_event)
+            h_->on_event(HORSE_EV_DISCRETE, -1, s.getTime(), h_->user);
     }
 
 private:
@@ -419,6 +433,8 @@ static void build(horse_sim *h)
     h->system.addEventHandler(new GroundChangeEvent(h));
 }
 
+static void apply_state(const horse_sim *h, const horse_state &hs, State &s, bool update);
+
 // Airborne start: joints at their targets, lowest foot at the clearance.
 static void initial_state(horse_sim *h)
 {
@@ -431,6 +447,8 @@ static void initial_state(horse_sim *h)
         h->qi_leg[i] = h->leg[i]->getFirstQIndex(s);
         h->ui_leg[i] = h->leg[i]->getFirstUIndex(s);
     }
+    h->qi_body = h->body->getFirstQIndex(s);
+    h->ui_body = h->body->getFirstUIndex(s);
     h->qi_back = h->rump->getFirstQIndex(s);
     h->ui_back = h->rump->getFirstUIndex(s);
     h->qi_neck = h->head->getFirstQIndex(s);
@@ -474,7 +492,40 @@ static void initial_state(horse_sim *h)
         h->sensors(s, &in);
         control_update(&c.control, &c.gait, &d.ctrl, &in);
     }
+    if (c.state_given) {
+        // A full initial state from the gait file replaces the airborne start.
+        horse_state given = c.state;
+        given.t = 0.0;
+        apply_state(h, given, s, true);
+        for (int i = 0; i < LIMB_COUNT; i++) {
+            h->hold_q[2 * i] = given.q[HQ_ANGLE + i];
+            h->hold_q[2 * i + 1] = given.q[HQ_LENGTH + i];
+        }
+        h->hold_q[8] = given.q[HQ_BACK];
+        h->hold_q[9] = given.q[HQ_NECK];
+    }
     h->initial = s;
+}
+
+// A given state's contact flags must agree with its feet: a foot in the
+// ground without contact would never touch down, and the reverse would pull
+// a foot in the air along its anchor.
+static int check_given_state(const horse_sim *h, char *err, size_t errlen)
+{
+    const double tol = 1e-4;   // m, a foot at an event instant is within this of z = 0
+    const State &s = h->initial;
+    h->system.realize(s, Stage::Position);
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        double z = h->foot(s, i)[1];
+        int c = h->cfg.state.contact[i];
+        if (h->cfg.ground.enabled && ((c && z > tol) || (!c && z < -tol))) {
+            std::snprintf(err, errlen,
+                          "[state] contact_%s = %d but that foot is %.4g m %s the ground",
+                          control_limb_name(i), c, std::fabs(z), z > 0 ? "above" : "in");
+            return 1;
+        }
+    }
+    return 0;
 }
 
 extern "C" horse_sim *horse_sim_create(const horse_config *c, char *err, size_t errlen)
@@ -486,6 +537,10 @@ extern "C" horse_sim *horse_sim_create(const horse_config *c, char *err, size_t 
         h->cfg = *c;
         build(h);
         initial_state(h);
+        if (c->state_given && check_given_state(h, err, errlen)) {
+            delete h;
+            return nullptr;
+        }
         return h;
     } catch (const std::exception &e) {
         std::snprintf(err, errlen, "building the model failed: %s", e.what());
@@ -695,4 +750,141 @@ extern "C" void horse_sim_mass_report(horse_sim *h, horse_mass_report *out)
     out->com_x = local[0];
     out->com_z = local[1];
     out->pitch_inertia = h->matter.calcSystemCentralInertiaInGround(s).getMoments()[2];
+}
+
+// ------------------------------------------------------------ full states
+
+// Write a horse_state into a Simbody State of this system (energy book
+// zeroed). update: let the controller apply transitions already due.
+static void apply_state(const horse_sim *h, const horse_state &hs, State &s, bool update)
+{
+    s.setTime(hs.t);
+    Vector &q = s.updQ();
+    Vector &u = s.updU();
+    const int qb[3] = {HQ_PITCH, HQ_X, HQ_Z};    // Planar order: rotation, x, y (= z up)
+    for (int k = 0; k < 3; k++) {
+        q[h->qi_body + k] = hs.q[qb[k]];
+        u[h->ui_body + k] = hs.u[qb[k]];
+    }
+    q[h->qi_back] = hs.q[HQ_BACK];
+    u[h->ui_back] = hs.u[HQ_BACK];
+    q[h->qi_neck] = hs.q[HQ_NECK];
+    u[h->ui_neck] = hs.u[HQ_NECK];
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        q[h->qi_hip[i]] = hs.q[HQ_ANGLE + i];
+        u[h->ui_hip[i]] = hs.u[HQ_ANGLE + i];
+        q[h->qi_leg[i]] = hs.q[HQ_LENGTH + i];
+        u[h->ui_leg[i]] = hs.u[HQ_LENGTH + i];
+    }
+    s.updZ() = 0.0;
+    Discrete &d = h->upd_disc(s);
+    d.ctrl = hs.ctrl;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        d.contact[i] = hs.contact[i];
+        d.anchor_x[i] = hs.anchor_x[i];
+    }
+    d.ground_stage = hs.ground_stage;
+    d.k_scale = hs.ground_stage == 2 ? h->cfg.ground.k_after / h->cfg.ground.k_z : 1.0;
+    d.lost_elastic = 0.0;
+    d.events = 0;
+    h->system.realize(s, Stage::Velocity);
+    if (update && h->cfg.sim.drive == DRIVE_GALLOP) {
+        horse_sensors in;
+        h->sensors(s, &in);
+        control_update(&h->cfg.control, &h->cfg.gait, &h->upd_disc(s).ctrl, &in);
+        h->system.realize(s, Stage::Velocity);
+    }
+}
+
+static void read_state(const horse_sim *h, const State &s, horse_state *out)
+{
+    std::memset(out, 0, sizeof *out);
+    out->t = s.getTime();
+    const Vector &q = s.getQ(), &u = s.getU();
+    const int qb[3] = {HQ_PITCH, HQ_X, HQ_Z};
+    for (int k = 0; k < 3; k++) {
+        out->q[qb[k]] = q[h->qi_body + k];
+        out->u[qb[k]] = u[h->ui_body + k];
+    }
+    out->q[HQ_BACK] = q[h->qi_back];
+    out->u[HQ_BACK] = u[h->ui_back];
+    out->q[HQ_NECK] = q[h->qi_neck];
+    out->u[HQ_NECK] = u[h->ui_neck];
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        out->q[HQ_ANGLE + i] = q[h->qi_hip[i]];
+        out->u[HQ_ANGLE + i] = u[h->ui_hip[i]];
+        out->q[HQ_LENGTH + i] = q[h->qi_leg[i]];
+        out->u[HQ_LENGTH + i] = u[h->ui_leg[i]];
+    }
+    const Discrete &d = h->disc(s);
+    out->ctrl = d.ctrl;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        out->contact[i] = d.contact[i];
+        out->anchor_x[i] = d.anchor_x[i];
+    }
+    out->ground_stage = d.ground_stage;
+}
+
+extern "C" void horse_sim_initial_state(horse_sim *h, horse_state *out)
+{
+    read_state(h, h->initial, out);
+}
+
+extern "C" int horse_sim_advance(horse_sim *h, const horse_state *from, double duration,
+                                 int until, horse_state *to, horse_event_fn on_event, void *user,
+                                 horse_result *out)
+{
+    std::memset(out, 0, sizeof *out);
+    out->status = HORSE_COMPLETED;
+    h->on_event = on_event;
+    h->user = user;
+    h->report_all = true;
+    h->stop_at_hind1 = until == HORSE_UNTIL_HIND1_TOUCHDOWN;
+    h->hit_hind1 = false;
+    std::unique_ptr<Integrator> integ(make_integrator(h));
+    // Land on the end time itself: an interpolated end state would carry
+    // the interpolant's error, not the integrator's.
+    integ->setAllowInterpolation(false);
+    try {
+        State s = h->initial;
+        apply_state(h, *from, s, true);
+        double x0 = h->matter.calcSystemMassCenterLocationInGround(s)[0];
+        TimeStepper ts(h->system, *integ);
+        ts.initialize(s);
+        if (duration > 0)
+            ts.stepTo(from->t + duration);
+        const State &e = ts.getState();
+        h->system.realize(e, Stage::Velocity);
+        out->t_end = e.getTime();
+        out->distance = h->matter.calcSystemMassCenterLocationInGround(e)[0] - x0;
+        out->events = h->disc(e).events;
+        if (h->hit_hind1) {
+            out->status = HORSE_STOPPED;
+            std::snprintf(out->reason, sizeof out->reason, "hind1 touched down");
+        }
+        if (fell(h, e, out->reason, sizeof out->reason))
+            out->status = HORSE_FELL;
+        if (to)
+            read_state(h, e, to);
+    } catch (const std::exception &ex) {
+        out->status = HORSE_FAILED;
+        std::snprintf(out->reason, sizeof out->reason, "integration failed: %s", ex.what());
+    }
+    out->steps = integ->getNumStepsTaken();
+    out->realizations = integ->getNumRealizations();
+    double dt = out->t_end - from->t;
+    out->mean_speed = dt > 0 ? out->distance / dt : 0.0;
+    h->on_event = nullptr;
+    h->user = nullptr;
+    h->report_all = false;
+    h->stop_at_hind1 = false;
+    return out->status;
+}
+
+extern "C" void horse_sim_describe(horse_sim *h, const horse_state *hs, horse_sample *out)
+{
+    State s = h->initial;
+    apply_state(h, *hs, s, false);
+    fill_sample(h, s, 0.0, out);
+    out->energy_balance = 0.0;
 }

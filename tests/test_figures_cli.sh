@@ -68,20 +68,20 @@ run 2 "table without --data" -- table "$gait" --out "$work/x"
 run 2 "table with no data" -- table "$gait" --data "$work/nodata" --out "$work/x"
 contains "$work/err" "nodata/sweep/gallop-5.0.csv" "table names the missing file"
 
-# --- short real runs (1 s transient, few cycles)
+# --- short real runs (2 s transient: the strides the search scores; few cycles)
 d="$work/data"
-run 0 "sequence" -- sequence "$gait" --transient 1 --frames 10 --out "$d/sequence"
+run 0 "sequence" -- sequence "$gait" --transient 2 --frames 10 --out "$d/sequence"
 for f in sequence.csv sequence_segments.csv animation.csv animation_segments.csv; do
     exists "$d/sequence/$f" "sequence writes $f"
 done
 rows=$(grep -vc '^#' "$d/sequence/sequence.csv")
 [ "$rows" -eq 10 ] && pass || fail "sequence.csv: $rows lines, expected a header and 9 phases"
-run 0 "phases" -- phases "$gait" --transient 1 --cycles 4 --min-cycles 3 --out "$d/phases/gallop-5.0"
+run 0 "phases" -- phases "$gait" --transient 2 --cycles 4 --min-cycles 3 --out "$d/phases/gallop-5.0"
 for f in phases_aerial.csv phases_hind.csv phases_hind_fore.csv phases_fore.csv onsets.csv phases_cycles.csv; do
     exists "$d/phases/gallop-5.0/$f" "phases writes $f"
 done
 contains "$d/phases/gallop-5.0/onsets.csv" "fig5,fore,fore2" "onsets.csv has the fig5 row"
-run 0 "sweep" -- sweep "$gait" --transient 1 --cycles 4 --out "$d/sweep/gallop-5.0.csv"
+run 0 "sweep" -- sweep "$gait" --transient 2 --cycles 4 --out "$d/sweep/gallop-5.0.csv"
 contains "$d/sweep/gallop-5.0.csv" "stride_frequency_hz" "sweep header names its columns"
 run 0 "cut" -- cut "$gait" --cut-time 1 --window 3 --max-cycles 2 --tolerance 0.3 --out "$d/cut/gallop-5.0.csv"
 contains "$d/cut/gallop-5.0.csv" "largest_cut" "cut header"

@@ -355,6 +355,19 @@ static void test_table(void)
         int rc = gait_param_parse(&t[i], &c, v, why, sizeof why);
         CHECK(rc == GAIT_OK, "default of %s.%s: %s", t[i].section, t[i].key, why);
     }
+    /* The optional [state] section has its own table; its time and flag are
+     * set by reading the section, not by keys. */
+    size_t ns;
+    const gait_param *st = gait_state_params(&ns);
+    for (size_t i = 0; i < ns; i++) {
+        size_t size = st[i].type == GP_DOUBLE ? sizeof(double) : sizeof(int);
+        for (size_t k = 0; k < size && st[i].offset + k < sizeof covered; k++) {
+            CHECK(!covered[st[i].offset + k], "state.%s overlaps another key", st[i].key);
+            covered[st[i].offset + k] = 1;
+        }
+    }
+    memset(covered + offsetof(horse_config, state_given), 1, sizeof a.state_given);
+    memset(covered + offsetof(horse_config, state.t), 1, sizeof a.state.t);
     const unsigned char *pa = (const unsigned char *)&a, *pb = (const unsigned char *)&b;
     size_t missing = 0;
     for (size_t k = 0; k < sizeof a; k++) {
@@ -434,6 +447,65 @@ static void cleanup(void)
     rmdir(dir);
 }
 
+/* [state]: all or nothing, written back exactly, --set only when present. */
+static void test_state_section(void)
+{
+    horse_config c, back;
+    char err[1024] = "";
+    const char *src = tmp_path("nostate.ini");
+    write_text(src, GOOD_GAIT);
+    CHECK(gait_file_read(src, &c, err, sizeof err) == GAIT_OK, "%s", err);
+    CHECK(c.state_given == 0, "no [state] section, yet state_given");
+    CHECK(gait_file_set(&c, "state.pitch=0.1", err, sizeof err) == GAIT_ERR_SECTION &&
+              strstr(err, "no [state]"),
+          "--set state.* without a [state] section: %s", err);
+
+    /* A full state survives write and read bit for bit. */
+    c.state_given = 1;
+    for (int i = 0; i < HORSE_NQ; i++) {
+        c.state.q[i] = 0.1 + i / 30.0;
+        c.state.u[i] = -1.0 / (i + 7.0);
+    }
+    c.state.q[HQ_X] = 12345.678901234567;
+    c.state.ctrl.phase[LIMB_FORE1] = PHASE_STANCE;
+    c.state.ctrl.fore1_clock_armed = 1;
+    c.state.ctrl.fore1_clock_time = 0.0123456789012345;
+    c.state.ctrl.n_retract[LIMB_HIND2] = 41;
+    c.state.contact[LIMB_FORE1] = 1;
+    c.state.anchor_x[LIMB_FORE1] = 12346.1;
+    const char *path = tmp_path("state.ini");
+    CHECK(gait_file_write(path, &c, "with a state") == GAIT_OK, "write: %s", strerror(errno));
+    CHECK(gait_file_read(path, &back, err, sizeof err) == GAIT_OK, "read back: %s", err);
+    CHECK(back.state_given == 1, "state_given not set by reading [state]");
+    CHECK(memcmp(&back.state.q, &c.state.q, sizeof c.state.q) == 0 &&
+              memcmp(&back.state.u, &c.state.u, sizeof c.state.u) == 0,
+          "q, u not read back exactly");
+    CHECK(back.state.ctrl.phase[LIMB_FORE1] == PHASE_STANCE && back.state.ctrl.fore1_clock_armed &&
+              back.state.ctrl.fore1_clock_time == c.state.ctrl.fore1_clock_time &&
+              back.state.ctrl.n_retract[LIMB_HIND2] == 41 && back.state.contact[LIMB_FORE1] == 1 &&
+              back.state.anchor_x[LIMB_FORE1] == 12346.1,
+          "discrete state not read back");
+    CHECK(gait_file_set(&back, "state.phase_hind1=hold", err, sizeof err) == GAIT_OK &&
+              back.state.ctrl.phase[LIMB_HIND1] == PHASE_HOLD,
+          "--set state.phase_hind1: %s", err);
+    CHECK(gait_file_set(&back, "state.phase_hind1=flying", err, sizeof err) == GAIT_ERR_NUMBER,
+          "bad phase name accepted");
+
+    /* A partial section is refused, naming a missing key. */
+    char *text = read_text(path);     /* a static buffer */
+    char *line = text ? strstr(text, "\nvz = ") : NULL;
+    CHECK(line != NULL, "written file lacks vz");
+    if (line) {
+        char *end = strchr(line + 1, '\n');
+        memmove(line, end, strlen(end) + 1);
+        const char *partial = tmp_path("partial.ini");
+        write_text(partial, text);
+        int rc = gait_file_read(partial, &back, err, sizeof err);
+        CHECK(rc == GAIT_ERR_MISSING && strstr(err, "[state] vz"), "partial [state]: %d %s", rc,
+              err);
+    }
+}
+
 int main(void)
 {
     if (!mkdtemp(dir)) {
@@ -445,6 +517,7 @@ int main(void)
     test_set();
     test_write();
     test_table();
+    test_state_section();
     test_example();
     cleanup();
     printf("%d passed, %d failed\n", n_pass, n_fail);

@@ -1,0 +1,853 @@
+/* `horse orbit`: the gallop's exact limit cycle by multiple shooting, its
+ * Floquet multipliers, and a start file on the cycle. docs/orbit.md explains
+ * the state, the section, the cuts and the two accuracy stages. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "gait_file.h"
+#include "horse.h"
+#include "interrupt.h"
+#include "shooting.h"
+
+#define MAX_SETS 256
+#define MAX_CUTS 32
+#define MAX_EVENTS 4096
+#define CUT_MARGIN 1.5e-3        /* s, least distance of a cut from any event of the reference pass */
+#define SECTION_MARGIN 0.5e-3    /* s, the same for the section */
+#define STRIDE_LIMIT 2.0         /* s, a stride longer than this is no gallop */
+
+void usage_orbit(FILE *f)
+{
+    fprintf(f,
+            "usage: horse orbit GAIT.ini [--segments N] [--tol X] [--accuracy A]\n"
+            "                   [--coarse-accuracy A] [--transient S] [--max-iter N] [--fd-step H]\n"
+            "                   [--write-start OUT.ini] [--set section.key=value]...\n"
+            "                   [--json] [--verbose]\n"
+            "       horse orbit GAIT.ini --follow N [--accuracy A] [--set ...] [--json]\n"
+            "\n"
+            "Find the gait's period-1 limit cycle by multiple shooting and print its\n"
+            "residual, period and Floquet multipliers (docs/orbit.md).\n"
+            "\n"
+            "The state is everything that decides the future except the forward\n"
+            "position (cyclic): 12 coordinates, 13 speeds, the ground anchor of each\n"
+            "foot in contact (relative to the back pin), the time left on each armed\n"
+            "controller clock and the debounce time elapsed for each lifting stance\n"
+            "foot. The discrete state (phases, flags) along the stride is the reference\n"
+            "pass's. The section: the hind1 foot at the height it has 3 ms before hind1\n"
+            "starts retracting on the reference pass (the aerial phase). The stride is cut\n"
+            "into N segments (default 8) at fixed fractions of the period, each at least\n"
+            "1.5 ms from any event of the reference pass; the period is an unknown.\n"
+            "Newton's method with finite-difference Jacobians (through the events) and\n"
+            "UMFPACK: first at the coarse accuracy to 1e-6, then at --accuracy to --tol.\n"
+            "The multipliers are the eigenvalues of the monodromy matrix, evaluated at\n"
+            "the converged orbit at --accuracy. One of them is 1, with the flow\n"
+            "direction as eigenvector (the time shift along the cycle): it is the\n"
+            "trivial one, marked and left out of max_modulus.\n"
+            "\n"
+            "  --segments N        shooting segments per stride, 1..32 (default 8)\n"
+            "  --tol X             residual tolerance, state units (m, rad, m/s, rad/s, s;\n"
+            "                      default 1e-8)\n"
+            "  --accuracy A        integrator accuracy of the final stage (default 1e-10;\n"
+            "                      events located to A / 100 s)\n"
+            "  --coarse-accuracy A accuracy of the first stage (default 1e-8)\n"
+            "  --transient S       simulated time before the reference pass, s (default 20)\n"
+            "  --max-iter N        Newton steps per stage (default 10)\n"
+            "  --fd-step H         finite-difference step of the final stage, state units\n"
+            "                      and s (default 1e-5, as the first stage)\n"
+            "  --write-start OUT   write the gait with a [state] section: the orbit at the\n"
+            "                      section, t = 0 (a run from OUT starts on the cycle)\n"
+            "  --follow N          no shooting: run the gait from its initial state ([state]\n"
+            "                      if it has one) through N + 1 hind1 touchdowns at --accuracy\n"
+            "                      and print how far each touchdown state is from the\n"
+            "                      previous one (the drift) and its mean decay per cycle\n"
+            "                      (exp of the least-squares slope of ln drift)\n"
+            "  --set S.K=V         override one gait-file key (`horse params`; state.KEY for a\n"
+            "                      gait with a [state] section)\n"
+            "  --json              print the result as one JSON object: residual, period,\n"
+            "                      multipliers ([re, im], largest modulus first),\n"
+            "                      max_modulus, trivial_index, ... (--follow: cycles, drift)\n"
+            "  --verbose           Newton progress on stderr\n"
+            "  -h, --help          this text\n"
+            "\n"
+            "exit status: 0 converged and stable (max_modulus < 1), 4 converged but not\n"
+            "stable, 1 no convergence or another failure, 3 the horse fell, 2 bad input,\n"
+            "130 interrupted (143 SIGTERM). --follow: 0, or 3 / 1 if the run fell / failed.\n");
+}
+
+/* ------------------------------------------------------------ options */
+
+typedef struct orbit_args {
+    const char *gait;
+    const char *write_start;
+    const char *sets[MAX_SETS];
+    int n_sets;
+    int segments, max_iter, follow;
+    double tol, accuracy, coarse_accuracy, transient, fd_step;
+    int json, verbose, help;
+} orbit_args;
+
+static int bad_usage(const char *fmt, const char *what)
+{
+    fprintf(stderr, "horse orbit: ");
+    fprintf(stderr, fmt, what);
+    fprintf(stderr, "\n\n");
+    usage_orbit(stderr);
+    return HORSE_EXIT_BAD_INPUT;
+}
+
+static int parse_args(int argc, char **argv, orbit_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->segments = 8;
+    a->max_iter = 10;
+    a->tol = 1e-8;
+    a->accuracy = 1e-10;
+    a->coarse_accuracy = 1e-8;
+    a->transient = 20.0;
+    /* 1e-5, not smaller: the return map has kinks (see docs/orbit.md); at
+     * 1e-6 the dominant multiplier came out 0.01 below what simulated
+     * disturbances show, at 1e-5 it matched them. */
+    a->fd_step = 1e-5;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *v = NULL;
+        int missing = 0;
+        if (arg[0] != '-' || strcmp(arg, "-") == 0) {
+            if (a->gait)
+                return bad_usage("one gait file only (extra argument '%s')", arg);
+            a->gait = arg;
+        } else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+            a->help = 1;
+        } else if (strcmp(arg, "--json") == 0) {
+            a->json = 1;
+        } else if (strcmp(arg, "--verbose") == 0) {
+            a->verbose = 1;
+        } else if (cli_option_value(argc, argv, &i, "--segments", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_integer(v, 1, MAX_CUTS, &a->segments))
+                return bad_usage("--segments: '%s' is not a whole number in [1, 32]", v);
+        } else if (cli_option_value(argc, argv, &i, "--max-iter", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_integer(v, 1, 100, &a->max_iter))
+                return bad_usage("--max-iter: '%s' is not a whole number in [1, 100]", v);
+        } else if (cli_option_value(argc, argv, &i, "--follow", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_integer(v, 1, 1000, &a->follow))
+                return bad_usage("--follow: '%s' is not a whole number in [1, 1000]", v);
+        } else if (cli_option_value(argc, argv, &i, "--tol", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_number(v, 1e-14, 1e-2, &a->tol))
+                return bad_usage("--tol: '%s' is not a number in [1e-14, 1e-2]", v);
+        } else if (cli_option_value(argc, argv, &i, "--accuracy", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_number(v, 1e-13, 1e-3, &a->accuracy))
+                return bad_usage("--accuracy: '%s' is not a number in [1e-13, 1e-3]", v);
+        } else if (cli_option_value(argc, argv, &i, "--coarse-accuracy", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_number(v, 1e-13, 1e-3, &a->coarse_accuracy))
+                return bad_usage("--coarse-accuracy: '%s' is not a number in [1e-13, 1e-3]", v);
+        } else if (cli_option_value(argc, argv, &i, "--fd-step", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_number(v, 1e-9, 1e-3, &a->fd_step))
+                return bad_usage("--fd-step: '%s' is not a number in [1e-9, 1e-3]", v);
+        } else if (cli_option_value(argc, argv, &i, "--transient", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_number(v, 0, 1e4, &a->transient))
+                return bad_usage("--transient: '%s' is not a time in [0, 1e4] s", v);
+        } else if (cli_option_value(argc, argv, &i, "--write-start", &v, &missing)) {
+            if (missing || !v[0])
+                return bad_usage("%s needs a file name", arg);
+            a->write_start = v;
+        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs section.key=value", arg);
+            if (a->n_sets == MAX_SETS)
+                return bad_usage("more than %s --set options", "256");
+            a->sets[a->n_sets++] = v;
+        } else {
+            return bad_usage("unknown option '%s'", arg);
+        }
+    }
+    if (!a->help && !a->gait)
+        return bad_usage("%s", "no gait file given");
+    if (a->follow && a->write_start)
+        return bad_usage("%s", "--follow runs no shooting: it cannot --write-start");
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------- the hybrid state vector */
+
+/* Pack the state that decides the future into v, relative to the state's own
+ * time and forward position: q without x, u, then per foot in contact its
+ * anchor relative to the back pin, per armed clock its time to fire, per
+ * stance foot in its lift-off debounce the time since it left the ground.
+ * Returns the dimension (it depends on the discrete state). */
+static int pack(const horse_state *s, double *v)
+{
+    int n = 0;
+    for (int i = 0; i < HORSE_NQ; i++)
+        if (i != HQ_X)
+            v[n++] = s->q[i];
+    for (int i = 0; i < HORSE_NQ; i++)
+        v[n++] = s->u[i];
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s->contact[l])
+            v[n++] = s->anchor_x[l] - s->q[HQ_X];
+    if (s->ctrl.hind1_clock_armed)
+        v[n++] = s->ctrl.hind1_clock_time - s->t;
+    if (s->ctrl.fore1_clock_armed)
+        v[n++] = s->ctrl.fore1_clock_time - s->t;
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s->ctrl.phase[l] == PHASE_STANCE && s->ctrl.t_off[l] >= 0.0)
+            v[n++] = s->t - s->ctrl.t_off[l];
+    return n;
+}
+
+/* Shift a state to t = origin and x = 0 (every absolute time and position
+ * with it). */
+static void normalize(horse_state *s, double origin)
+{
+    double dt = origin - s->t, x = s->q[HQ_X];
+    s->t = origin;
+    s->q[HQ_X] = 0.0;
+    for (int l = 0; l < LIMB_COUNT; l++) {
+        s->anchor_x[l] -= x;
+        if (s->ctrl.t_off[l] >= 0.0)
+            s->ctrl.t_off[l] += dt;
+        if (s->ctrl.n_retract[l] > 0)
+            s->ctrl.t_retract[l] += dt;
+    }
+    if (s->ctrl.hind1_clock_armed)
+        s->ctrl.hind1_clock_time += dt;
+    if (s->ctrl.fore1_clock_armed)
+        s->ctrl.fore1_clock_time += dt;
+}
+
+/* The inverse of pack on a normalized template: the discrete state is the
+ * template's, the continuous values v's, at the template's time and x = 0. */
+static void unpack(const horse_state *tmpl, const double *v, horse_state *s)
+{
+    *s = *tmpl;
+    double t0 = tmpl->t;
+    s->q[HQ_X] = 0.0;
+    int n = 0;
+    for (int i = 0; i < HORSE_NQ; i++)
+        if (i != HQ_X)
+            s->q[i] = v[n++];
+    for (int i = 0; i < HORSE_NQ; i++)
+        s->u[i] = v[n++];
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s->contact[l])
+            s->anchor_x[l] = v[n++];
+    if (s->ctrl.hind1_clock_armed)
+        s->ctrl.hind1_clock_time = t0 + v[n++];
+    if (s->ctrl.fore1_clock_armed)
+        s->ctrl.fore1_clock_time = t0 + v[n++];
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s->ctrl.phase[l] == PHASE_STANCE && s->ctrl.t_off[l] >= 0.0)
+            s->ctrl.t_off[l] = t0 - v[n++];
+}
+
+/* Same discrete state: the modes that select the vector field and the layout. */
+static int same_mode(const horse_state *a, const horse_state *b, char *why, size_t n)
+{
+    for (int l = 0; l < LIMB_COUNT; l++) {
+        const char *name = control_limb_name(l);
+        if (a->ctrl.phase[l] != b->ctrl.phase[l]) {
+            snprintf(why, n, "%s is in %s, not %s", name, control_phase_name(b->ctrl.phase[l]),
+                     control_phase_name(a->ctrl.phase[l]));
+            return 0;
+        }
+        if (a->contact[l] != b->contact[l]) {
+            snprintf(why, n, "the %s foot is %s the ground", name,
+                     b->contact[l] ? "in" : "out of");
+            return 0;
+        }
+        if ((a->ctrl.t_off[l] >= 0.0) != (b->ctrl.t_off[l] >= 0.0)) {
+            snprintf(why, n, "the %s lift-off debounce is %s", name,
+                     b->ctrl.t_off[l] >= 0.0 ? "running" : "not running");
+            return 0;
+        }
+    }
+    if (a->ctrl.hind1_extended != b->ctrl.hind1_extended ||
+        a->ctrl.hind1_clock_armed != b->ctrl.hind1_clock_armed ||
+        a->ctrl.fore1_clock_armed != b->ctrl.fore1_clock_armed ||
+        a->ctrl.hind2_trigger_armed != b->ctrl.hind2_trigger_armed ||
+        a->ctrl.fore2_trigger_armed != b->ctrl.fore2_trigger_armed ||
+        a->ground_stage != b->ground_stage) {
+        snprintf(why, n, "a controller clock, trigger or flag differs");
+        return 0;
+    }
+    return 1;
+}
+
+/* The templates (and so every segment) start at the time origin T0 > 0
+ * rather than 0, so that a debouncing foot's t_off = T0 - elapsed stays >= 0
+ * (t_off < 0 means "in the ground" to the controller). The flow is
+ * autonomous: T0 changes nothing but the clock readings. */
+#define T0 1.0
+
+/* ------------------------------------------------------------ the problem */
+
+typedef struct orbit_ctx {
+    horse_sim *sim;              /* the stage's integrator accuracy */
+    int m;
+    horse_state tmpl[MAX_CUTS];  /* normalized discrete state at each cut */
+    int dim[MAX_CUTS];
+    double cut[MAX_CUTS + 1];
+    double section_height;       /* m, hind1 foot height on the section */
+} orbit_ctx;
+
+static int flow(void *user, int seg, const double *x, double tau, double *y, char *msg,
+                size_t n)
+{
+    orbit_ctx *c = user;
+    if (interrupt_signal()) {
+        snprintf(msg, n, "interrupted");
+        return 1;
+    }
+    horse_state s, e;
+    horse_result r;
+    unpack(&c->tmpl[seg], x, &s);
+    int st = horse_sim_advance(c->sim, &s, tau, HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
+    if (st != HORSE_COMPLETED) {
+        snprintf(msg, n, "segment %d: %s: %s", seg, horse_status_name(st), r.reason);
+        return 1;
+    }
+    int next = (seg + 1) % c->m;
+    char why[160];
+    if (!same_mode(&c->tmpl[next], &e, why, sizeof why)) {
+        snprintf(msg, n, "segment %d ends in another discrete state than the reference pass (%s)",
+                 seg, why);
+        return 1;
+    }
+    pack(&e, y);
+    return 0;
+}
+
+static double phase(void *user, const double *x0)
+{
+    orbit_ctx *c = user;
+    horse_state s;
+    horse_sample smp;
+    unpack(&c->tmpl[0], x0, &s);
+    horse_sim_describe(c->sim, &s, &smp);
+    return smp.foot_z[LIMB_HIND1] - c->section_height;
+}
+
+/* ------------------------------------------------------- reference pass */
+
+typedef struct event_log {
+    double t[MAX_EVENTS];
+    int kind[MAX_EVENTS], limb[MAX_EVENTS];
+    int n;
+} event_log;
+
+static void log_event(int kind, int limb, double t, void *user)
+{
+    event_log *e = user;
+    if (e->n < MAX_EVENTS) {
+        e->t[e->n] = t;
+        e->kind[e->n] = kind;
+        e->limb[e->n] = limb;
+        e->n++;
+    }
+}
+
+static double nearest_event(const event_log *e, double t)
+{
+    double d = INFINITY;
+    for (int i = 0; i < e->n; i++)
+        d = fmin(d, fabs(e->t[i] - t));
+    return d;
+}
+
+/* Map a simulation status to an exit status, with a message. */
+static int sim_failure(const char *what, int status, const horse_result *r)
+{
+    fprintf(stderr, "horse orbit: %s: %s (%s at t = %.4f s)\n", what, r->reason,
+            horse_status_name(status), r->t_end);
+    return status == HORSE_FELL ? HORSE_EXIT_FELL : HORSE_EXIT_FAILURE;
+}
+
+/* From the gait's start: the transient (at the gait's own accuracy), then
+ * two hind1 touchdowns at the coarse accuracy; the section a few ms before
+ * hind1 starts retracting for the second (so a run from the section sees
+ * the whole stride, retraction included); cuts placed away from events; the
+ * templates and the guess. */
+static int reference(const orbit_args *a, horse_sim *fast, orbit_ctx *c, double *x,
+                     double *period, double *delta_out)
+{
+    horse_state s, e, td1;
+    horse_result r;
+    int st;
+    horse_sim_initial_state(fast, &s);
+    if (a->transient > 0) {
+        st = horse_sim_advance(fast, &s, a->transient, HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
+        if (st != HORSE_COMPLETED)
+            return sim_failure("the transient", st, &r);
+        s = e;
+    }
+    st = horse_sim_advance(c->sim, &s, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &td1, NULL,
+                           NULL, &r);
+    if (st == HORSE_COMPLETED) {
+        fprintf(stderr, "horse orbit: no hind1 touchdown within %g s after the transient: "
+                        "not a gallop\n", STRIDE_LIMIT);
+        return HORSE_EXIT_FAILURE;
+    }
+    if (st != HORSE_STOPPED)
+        return sim_failure("the reference pass", st, &r);
+    static event_log ev;
+    ev.n = 0;
+    st = horse_sim_advance(c->sim, &td1, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e,
+                           log_event, &ev, &r);
+    if (st == HORSE_COMPLETED) {
+        fprintf(stderr, "horse orbit: no second hind1 touchdown within %g s: not a gallop\n",
+                STRIDE_LIMIT);
+        return HORSE_EXIT_FAILURE;
+    }
+    if (st != HORSE_STOPPED)
+        return sim_failure("the reference pass", st, &r);
+    double t_td2 = e.t, stride = e.t - td1.t;
+    double t_ret = -1;           /* hind1's last retraction start before t_td2 */
+    for (int k = 0; k < ev.n; k++)
+        if (ev.kind[k] == HORSE_EV_RETRACT && ev.limb[k] == LIMB_HIND1)
+            t_ret = ev.t[k];
+    if (t_ret < 0) {
+        fprintf(stderr, "horse orbit: hind1 did not retract before its touchdown at t = %.4f s: "
+                        "not a clean gallop stride\n", t_td2);
+        return HORSE_EXIT_FAILURE;
+    }
+
+    /* The section: a few ms before that retraction, clear of events. */
+    const double leads[] = {3e-3, 2e-3, 4e-3, 5e-3, 6e-3, 8e-3, 1.5e-3, 10e-3, 12e-3, 15e-3};
+    double delta = -1;
+    for (size_t i = 0; i < sizeof leads / sizeof leads[0]; i++) {
+        double ts = t_ret - leads[i];
+        int clear = 1;
+        for (int k = 0; k < ev.n; k++)
+            if (fabs(ev.t[k] - ts) < SECTION_MARGIN)
+                clear = 0;
+        if (clear) {
+            delta = t_td2 - ts;
+            break;
+        }
+    }
+    if (delta < 0) {
+        fprintf(stderr, "horse orbit: no event-free section within 15 ms before hind1 "
+                        "retracts at t = %.4f s\n", t_ret);
+        return HORSE_EXIT_FAILURE;
+    }
+    horse_state sec;
+    st = horse_sim_advance(c->sim, &td1, stride - delta, HORSE_UNTIL_TIME, &sec, NULL, NULL, &r);
+    if (st != HORSE_COMPLETED)
+        return sim_failure("the reference pass", st, &r);
+    horse_sample smp;
+    horse_sim_describe(c->sim, &sec, &smp);
+    c->section_height = smp.foot_z[LIMB_HIND1];
+    if (!(c->section_height > 0)) {
+        fprintf(stderr, "horse orbit: the hind1 foot is not above the ground %g s before its "
+                        "touchdown\n", delta);
+        return HORSE_EXIT_FAILURE;
+    }
+
+    /* One period from the section with its events, for the cuts. */
+    ev.n = 0;
+    st = horse_sim_advance(c->sim, &sec, stride, HORSE_UNTIL_TIME, &e, log_event, &ev, &r);
+    if (st != HORSE_COMPLETED)
+        return sim_failure("the reference pass", st, &r);
+    c->cut[0] = 0.0;
+    c->cut[c->m] = 1.0;
+    double half = 0.5 * stride / c->m;
+    for (int k = 1; k < c->m; k++) {
+        double nominal = sec.t + stride * k / c->m, best = nominal, best_d = -1;
+        /* Outward from the nominal cut in 0.1 ms steps: the first clear time,
+         * else the clearest. */
+        for (int j = 0; j * 1e-4 < half; j++) {
+            for (int sgn = -1; sgn <= 1; sgn += 2) {
+                double t = nominal + sgn * j * 1e-4, d = nearest_event(&ev, t);
+                if (d > best_d) {
+                    best_d = d;
+                    best = t;
+                }
+            }
+            if (best_d >= CUT_MARGIN)
+                break;
+        }
+        c->cut[k] = (best - sec.t) / stride;
+    }
+    /* The templates and the guess: the reference pass through the cuts. */
+    horse_state cur = sec;
+    int off = 0;
+    for (int k = 0; k < c->m; k++) {
+        c->tmpl[k] = cur;
+        normalize(&c->tmpl[k], T0);
+        c->dim[k] = pack(&cur, x + off);
+        if (c->dim[k] > SHOOT_MAX_DIM) {
+            fprintf(stderr, "horse orbit: state dimension %d exceeds %d\n", c->dim[k],
+                    SHOOT_MAX_DIM);
+            return HORSE_EXIT_FAILURE;
+        }
+        off += c->dim[k];
+        st = horse_sim_advance(c->sim, &cur, (c->cut[k + 1] - c->cut[k]) * stride,
+                               HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
+        if (st != HORSE_COMPLETED)
+            return sim_failure("the reference pass", st, &r);
+        cur = e;
+    }
+    char why[160];
+    if (!same_mode(&c->tmpl[0], &cur, why, sizeof why)) {
+        fprintf(stderr, "horse orbit: one stride after the section the discrete state differs "
+                        "(%s): not a period-1 gallop here\n", why);
+        return HORSE_EXIT_FAILURE;
+    }
+    *period = stride;
+    *delta_out = delta;
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ --follow */
+
+static int follow(const orbit_args *a, horse_sim *sim)
+{
+    horse_state s, e;
+    horse_result r;
+    horse_sim_initial_state(sim, &s);
+    double prev[SHOOT_MAX_DIM], cur[SHOOT_MAX_DIM];
+    double drift[1001], t_td[1002];
+    int n_prev = 0;
+    for (int k = 0; k <= a->follow; k++) {
+        if (interrupt_signal()) {
+            fprintf(stderr, "horse orbit: interrupted\n");
+            return 128 + interrupt_signal();
+        }
+        int st = horse_sim_advance(sim, &s, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e, NULL,
+                                   NULL, &r);
+        if (st == HORSE_COMPLETED) {
+            fprintf(stderr, "horse orbit: no hind1 touchdown within %g s after t = %.4f s\n",
+                    STRIDE_LIMIT, s.t);
+            return HORSE_EXIT_FAILURE;
+        }
+        if (st != HORSE_STOPPED)
+            return sim_failure("--follow", st, &r);
+        int n = pack(&e, cur);
+        t_td[k] = e.t;
+        if (k > 0) {
+            if (n != n_prev) {
+                fprintf(stderr, "horse orbit: touchdown %d has another discrete state than the "
+                                "one before\n", k);
+                return HORSE_EXIT_FAILURE;
+            }
+            double d = 0;
+            for (int i = 0; i < n; i++)
+                d = fmax(d, fabs(cur[i] - prev[i]));
+            drift[k - 1] = d;
+        }
+        memcpy(prev, cur, sizeof cur);
+        n_prev = n;
+        s = e;
+    }
+    int n = a->follow;
+    double max_drift = 0;
+    for (int k = 0; k < n; k++)
+        max_drift = fmax(max_drift, drift[k]);
+    /* Mean decay per cycle: exp of the least-squares slope of ln(drift) over
+     * the cycle index (a complex dominant pair makes single ratios wobble). */
+    double decay = NAN;
+    if (n >= 2) {
+        double sk = 0, sl = 0, skk = 0, skl = 0;
+        int m = 0;
+        for (int k = 0; k < n; k++) {
+            if (!(drift[k] > 0))
+                continue;
+            double l = log(drift[k]);
+            sk += k;
+            sl += l;
+            skk += (double)k * k;
+            skl += k * l;
+            m++;
+        }
+        double den = m * skk - sk * sk;
+        if (m >= 2 && den > 0)
+            decay = exp((m * skl - sk * sl) / den);
+    }
+    if (a->json) {
+        printf("{\"gait\": ");
+        cli_json_string(stdout, a->gait);
+        printf(", \"accuracy\": ");
+        cli_json_number(stdout, a->accuracy);
+        printf(", \"cycles\": [");
+        for (int k = 0; k < n; k++) {
+            printf("%s{\"cycle\": %d, \"t_touchdown\": %.12g, \"duration\": %.12g, \"drift\": ",
+                   k ? ", " : "", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k]);
+            cli_json_number(stdout, drift[k]);
+            printf("}");
+        }
+        printf("], \"max_drift\": ");
+        cli_json_number(stdout, max_drift);
+        printf(", \"decay_per_cycle\": ");
+        cli_json_number(stdout, decay);
+        printf("}\n");
+    } else {
+        printf("%s: %d cycles from hind1 touchdown at t = %.6f s, accuracy %g\n", a->gait, n,
+               t_td[0], a->accuracy);
+        printf("cycle  t_touchdown_s   duration_s     drift\n");
+        for (int k = 0; k < n; k++)
+            printf("%5d  %13.9f  %11.9f  %.3e\n", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k],
+                   drift[k]);
+        printf("max drift %.3e; mean decay per cycle %.6f (least-squares slope of ln drift)\n",
+               max_drift, decay);
+    }
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ output */
+
+static void print_result(const orbit_args *a, const orbit_ctx *c, const shoot_result *r,
+                         double delta, int coarse_steps, double speed)
+{
+    if (a->json) {
+        printf("{\"gait\": ");
+        cli_json_string(stdout, a->gait);
+        printf(", \"converged\": true, \"residual\": ");
+        cli_json_number(stdout, r->residual);
+        printf(", \"phase_residual\": ");
+        cli_json_number(stdout, r->phase_residual);
+        printf(", \"tolerance\": ");
+        cli_json_number(stdout, a->tol);
+        printf(", \"period\": %.12g, \"mean_speed\": ", r->period);
+        cli_json_number(stdout, speed);
+        printf(", \"dimension\": %d, \"segments\": %d, \"cuts\": [", r->n, c->m);
+        for (int k = 0; k <= c->m; k++)
+            printf("%s%.6g", k ? ", " : "", c->cut[k]);
+        printf("], \"segment_dimensions\": [");
+        for (int k = 0; k < c->m; k++)
+            printf("%s%d", k ? ", " : "", c->dim[k]);
+        printf("], \"section_height\": ");
+        cli_json_number(stdout, c->section_height);
+        printf(", \"section_before_touchdown\": %.6g", delta);
+        printf(", \"accuracy\": %.3g, \"coarse_accuracy\": %.3g", a->accuracy, a->coarse_accuracy);
+        printf(", \"newton_steps_coarse\": %d, \"newton_steps_fine\": %d, \"fd_step\": %.3g",
+               coarse_steps, r->iterations, a->fd_step);
+        printf(", \"multipliers\": [");
+        for (int j = 0; j < r->n; j++)
+            printf("%s[%.9g, %.9g]", j ? ", " : "", r->re[j], r->im[j]);
+        printf("], \"moduli\": [");
+        for (int j = 0; j < r->n; j++)
+            printf("%s%.9g", j ? ", " : "", hypot(r->re[j], r->im[j]));
+        printf("], \"trivial_index\": %d, \"trivial_multiplier\": [%.9g, %.9g]", r->trivial,
+               r->re[r->trivial], r->im[r->trivial]);
+        printf(", \"trivial_alignment\": %.9g, \"max_modulus\": %.9g, \"stable\": %s}\n",
+               r->alignment, r->max_modulus, r->max_modulus < 1.0 ? "true" : "false");
+        return;
+    }
+    printf("%s: periodic orbit by multiple shooting\n", a->gait);
+    printf("  residual %.3e (tolerance %.1e; state units m, rad, m/s, rad/s, s), phase %.1e\n",
+           r->residual, a->tol, r->phase_residual);
+    printf("  period %.9f s, mean speed %.6f m/s\n", r->period, speed);
+    printf("  %d segments, state dimension %d at the section (hind1 foot %.3f mm above the\n"
+           "  ground, %.1f ms before touchdown on the reference pass)\n",
+           c->m, r->n, 1e3 * c->section_height, 1e3 * delta);
+    printf("  Newton steps: %d at accuracy %.0e, %d at %.0e\n", coarse_steps, a->coarse_accuracy,
+           r->iterations, a->accuracy);
+    printf("  Floquet multipliers, largest modulus first (* trivial: flow direction, "
+           "alignment %.6f):\n", r->alignment);
+    for (int j = 0; j < r->n; j++) {
+        double mod = hypot(r->re[j], r->im[j]);
+        /* Fixed point for the ones that matter, exponents for the tiny rest. */
+        if (mod >= 1e-3)
+            printf("   %c %2d  %+.6f %+.6fi  |%.6f|\n", j == r->trivial ? '*' : ' ', j + 1,
+                   r->re[j], r->im[j], mod);
+        else
+            printf("   %c %2d  %+.2e %+.2ei  |%.2e|\n", j == r->trivial ? '*' : ' ', j + 1,
+                   r->re[j], r->im[j], mod);
+    }
+    printf("  max_modulus %.6f: %s\n", r->max_modulus,
+           r->max_modulus < 1.0 ? "stable" : "NOT stable");
+}
+
+static int write_start(const orbit_args *a, const horse_config *cfg, const orbit_ctx *c,
+                       const double *x0, const shoot_result *r, int argc, char **argv)
+{
+    horse_config out = *cfg;
+    horse_state s;
+    unpack(&c->tmpl[0], x0, &s);
+    normalize(&s, 0.0);
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s.ctrl.phase[l] == PHASE_STANCE && c->tmpl[0].ctrl.t_off[l] >= 0.0) {
+            /* At t = 0 its t_off would be negative, which means "in the ground". */
+            fprintf(stderr, "horse orbit: %s: cannot write a start: the %s foot is in its "
+                            "lift-off debounce on the section\n", a->write_start,
+                    control_limb_name(l));
+            return HORSE_EXIT_FAILURE;
+        }
+    out.state_given = 1;
+    out.state = s;
+    char comment[2048];
+    int w = snprintf(comment, sizeof comment,
+                     "A start on the limit cycle of %s, written by horse orbit:\n"
+                     "command line: horse",
+                     a->gait);
+    for (int i = 0; i < argc && w > 0 && (size_t)w < sizeof comment; i++)
+        w += snprintf(comment + w, sizeof comment - (size_t)w, " %s", argv[i]);
+    if (w > 0 && (size_t)w < sizeof comment)
+        snprintf(comment + w, sizeof comment - (size_t)w,
+                 "\nperiod %.9f s, residual %.2e at integrator accuracy %g, max |multiplier| "
+                 "%.6f.\n[state] is the orbit on its section (hind1 foot %.3f mm above the "
+                 "ground, before\nhind1 retracts) at t = 0; a run at the default accuracy "
+                 "leaves it by the\nintegration error.",
+                 r->period, r->residual, a->accuracy, r->max_modulus, 1e3 * c->section_height);
+    if (gait_file_write(a->write_start, &out, comment) != GAIT_OK) {
+        fprintf(stderr, "horse orbit: %s: cannot write: %s\n", a->write_start, strerror(errno));
+        return HORSE_EXIT_FAILURE;
+    }
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ main */
+
+int cmd_orbit(int argc, char **argv)
+{
+    orbit_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != HORSE_EXIT_OK)
+        return rc;
+    if (a.help) {
+        usage_orbit(stdout);
+        return HORSE_EXIT_OK;
+    }
+    horse_config cfg;
+    rc = cli_load_config("orbit", a.gait, a.sets, a.n_sets, 0, &cfg);
+    if (rc)
+        return rc;
+    if (cfg.sim.drive != DRIVE_GALLOP) {
+        fprintf(stderr, "horse orbit: %s: sim.drive must be gallop\n", a.gait);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    if (cfg.ground.change_time >= 0) {
+        fprintf(stderr, "horse orbit: %s: ground.change_time is set, so the run is not "
+                        "autonomous and has no periodic orbit\n", a.gait);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    interrupt_install();
+
+    /* Three simulators: the gait's own accuracy for the transient, and the
+     * two shooting stages. Error-controlled Merson; events located to 1 % of
+     * the accuracy in time, so their timing error stays below the tolerance. */
+    horse_config fine = cfg, coarse = cfg;
+    fine.sim.integrator = coarse.sim.integrator = INTEGRATOR_RK_MERSON;
+    fine.sim.accuracy = a.accuracy;
+    fine.sim.event_window = a.accuracy * 1e-2;
+    coarse.sim.accuracy = a.coarse_accuracy;
+    coarse.sim.event_window = a.coarse_accuracy * 1e-2;
+    char err[512];
+    horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
+    if (!sim_fine) {
+        fprintf(stderr, "horse orbit: %s: %s\n", a.gait, err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    if (a.follow) {
+        rc = follow(&a, sim_fine);
+        horse_sim_destroy(sim_fine);
+        return rc;
+    }
+    horse_sim *sim_coarse = horse_sim_create(&coarse, err, sizeof err);
+    horse_sim *sim_fast = horse_sim_create(&cfg, err, sizeof err);
+    static orbit_ctx c;
+    static double x[MAX_CUTS * SHOOT_MAX_DIM];
+    shoot_jacobian *J = NULL;
+    static shoot_result res;
+    double period = 0, delta = 0;
+    if (!sim_coarse || !sim_fast) {
+        fprintf(stderr, "horse orbit: %s: %s\n", a.gait, err);
+        rc = HORSE_EXIT_BAD_INPUT;
+        goto done;
+    }
+    memset(&c, 0, sizeof c);
+    c.m = a.segments;
+    c.sim = sim_coarse;
+    rc = reference(&a, sim_fast, &c, x, &period, &delta);
+    if (rc != HORSE_EXIT_OK)
+        goto done;
+
+    shoot_problem p = {c.m, c.dim, c.cut, flow, phase, &c};
+    J = shoot_jacobian_new(&p);
+    if (!J) {
+        fprintf(stderr, "horse orbit: out of memory\n");
+        rc = HORSE_EXIT_FAILURE;
+        goto done;
+    }
+    /* Stage 1, coarse: cheap Jacobians, central differences above the
+     * integrator's noise. */
+    shoot_options o;
+    shoot_default_options(&o);
+    o.log = a.verbose ? stderr : NULL;
+    o.tol = fmax(a.tol, 1e-6);
+    o.max_iter = a.max_iter;
+    o.fd_step = o.fd_time = 1e-5;
+    o.final_jacobian = 0;
+    if (a.verbose)
+        fprintf(stderr, "horse orbit: stage 1, accuracy %g\n", a.coarse_accuracy);
+    if (shoot_solve(&p, &o, J, x, &period, &res)) {
+        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
+        fprintf(stderr, "horse orbit: %s: no periodic orbit at accuracy %g: %s\n", a.gait,
+                a.coarse_accuracy, res.message);
+        goto done;
+    }
+    int coarse_steps = res.iterations;
+    if (a.verbose)
+        fprintf(stderr, "horse orbit: stage 1 multipliers (Jacobian at accuracy %g, step 1e-5, "
+                        "not at the final orbit): max_modulus %.6f, leading %+.6f %+.6fi\n",
+                a.coarse_accuracy, res.max_modulus, res.re[res.trivial == 0 ? 1 : 0],
+                res.im[res.trivial == 0 ? 1 : 0]);
+    /* Stage 2, fine: chord steps on the coarse Jacobian, then the
+     * multipliers from a Jacobian at the converged orbit. */
+    c.sim = sim_fine;
+    o.tol = a.tol;
+    o.fd_step = o.fd_time = a.fd_step;
+    o.central = 1;
+    o.stall_ratio = 0.5;
+    o.final_jacobian = 1;
+    if (a.verbose)
+        fprintf(stderr, "horse orbit: stage 2, accuracy %g\n", a.accuracy);
+    if (shoot_solve(&p, &o, J, x, &period, &res)) {
+        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
+        fprintf(stderr, "horse orbit: %s: no periodic orbit to %g at accuracy %g: %s\n", a.gait,
+                a.tol, a.accuracy, res.message);
+        goto done;
+    }
+    /* Mean speed: the back pin's travel over one period. */
+    horse_state s0, e;
+    horse_result hr;
+    unpack(&c.tmpl[0], x, &s0);
+    double speed = NAN;
+    if (horse_sim_advance(sim_fine, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &hr) ==
+        HORSE_COMPLETED)
+        speed = e.q[HQ_X] / period;
+    if (a.write_start) {
+        rc = write_start(&a, &cfg, &c, x, &res, argc, argv);
+        if (rc != HORSE_EXIT_OK)
+            goto done;
+    }
+    print_result(&a, &c, &res, delta, coarse_steps, speed);
+    rc = res.max_modulus < 1.0 ? HORSE_EXIT_OK : HORSE_EXIT_UNSTABLE;
+done:
+    shoot_jacobian_free(J);
+    horse_sim_destroy(sim_fast);
+    horse_sim_destroy(sim_coarse);
+    horse_sim_destroy(sim_fine);
+    return rc;
+}

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# make paper: paper/reproduction.pdf from paper/reproduction.tex and what make figures
+# wrote. Runs no simulation.
+#
+#   bash paper/build.sh        (make paper runs make figures first)
+#
+# Environment: FIGURES_OUT (the figures directory, default figures/out), HORSE (default
+# build/horse), GAIT_DIR (default experiments/gaits), SPEEDS (default the nine speeds),
+# DISTURB_GAIT (default gallop-6.8), FIG_GAIT (default gallop-6.8): the same as
+# experiments/figures.sh.
+#
+# Generated into paper/build/ (with LaTeX's own files):
+#   numbers.tex  the numbers the text quotes (figures/numbers.sh)
+#   bands.tex    the tolerance bands and their results (tests/test_bands.sh --check-only)
+#   jobs.txt     the command of every figure job (experiments/figures.sh --list)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+OUT=${FIGURES_OUT:-figures/out}
+HORSE=${HORSE:-build/horse}
+GAIT_DIR=${GAIT_DIR:-experiments/gaits}
+SPEEDS=${SPEEDS:-"5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"}
+DISTURB_GAIT=${DISTURB_GAIT:-gallop-6.8}
+FIG_GAIT=${FIG_GAIT:-gallop-6.8}
+B=paper/build
+T0=$SECONDS
+
+command -v pdflatex >/dev/null || { echo "paper: pdflatex is missing (make paper-deps installs it)" >&2; exit 1; }
+missing=()
+for f in tables/table_params.tex tables/table_gaits.tex tables/table_mechanics.tex \
+    tables/table_cost.tex tables/table_ground.tex tables/table_onsets.tex tables/gaits.csv \
+    fig2_hind1_aerial.pdf fig3_hind.pdf fig4_hind_fore.pdf fig5_fore.pdf fig6_sequence.pdf \
+    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf; do
+    [ -f "$OUT/$f" ] || missing+=("$OUT/$f")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "paper: missing (make figures writes them):" >&2
+    printf '  %s\n' "${missing[@]}" >&2
+    exit 1
+fi
+
+mkdir -p "$B"
+bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"
+mv "$B/numbers.tex.tmp" "$B/numbers.tex"
+# The bands' verdicts go into the report whatever they are; the test is ctest's job.
+# shellcheck disable=SC2086
+bash tests/test_bands.sh --check-only --tex "$B/bands.tex" "$HORSE" "$GAIT_DIR" "$OUT" $SPEEDS \
+    >"$B/bands.log" 2>&1 || true
+[ -f "$B/bands.tex" ] || { echo "paper: tests/test_bands.sh wrote no $B/bands.tex (see $B/bands.log)" >&2; exit 1; }
+HORSE=$HORSE GAIT_DIR=$GAIT_DIR OUT=$OUT SPEEDS=$SPEEDS DISTURB_GAIT=$DISTURB_GAIT FIG_GAIT=$FIG_GAIT \
+    bash experiments/figures.sh --list | fold -w 96 >"$B/jobs.txt"
+
+figdir=$(cd "$OUT" && pwd)
+gendir=$(cd "$B" && pwd)
+# A deterministic PDF: pdfTeX takes its dates from SOURCE_DATE_EPOCH.
+export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-0} FORCE_SOURCE_DATE=1
+for pass in 1 2 3; do
+    if ! pdflatex -interaction=nonstopmode -halt-on-error -jobname=reproduction \
+        -output-directory "$B" \
+        "\\def\\figdir{$figdir}\\def\\gendir{$gendir}\\input{paper/reproduction.tex}" \
+        >"$B/pdflatex.out" 2>&1; then
+        echo "paper: pdflatex failed (pass $pass); the end of $B/reproduction.log:" >&2
+        tail -n 30 "$B/reproduction.log" >&2
+        exit 1
+    fi
+    grep -q 'Rerun to get\|Label(s) may have changed' "$B/reproduction.log" || break
+done
+cp "$B/reproduction.pdf" paper/reproduction.pdf
+warn=$(grep -c '^LaTeX Warning\|^Overfull' "$B/reproduction.log" || true)
+echo "paper: paper/reproduction.pdf ($(stat -c %s paper/reproduction.pdf) bytes, pdflatex run $pass times, $warn warnings in $B/reproduction.log, $((SECONDS - T0)) s) from $OUT"

@@ -1,0 +1,338 @@
+#!/usr/bin/env bash
+# Tolerance bands: the reproduction's results against the paper's numbers.
+#
+#   test_bands.sh [--known] [--check-only] [--tex FILE] HORSE GAIT_DIR OUT SPEED...
+#
+# First runs experiments/figures.sh --data-only (horse cut, phases and sweep of every
+# gait, horse disturb of gallop-6.8) with GAIT_DIR and OUT. figures.sh skips every job
+# whose output in OUT/data is fresh, so after `make figures` (OUT = figures/out) this
+# costs nothing; from a clean clone it runs the experiments (JOBS at a time, default
+# nproc). --check-only skips that step and reads OUT/data as it is.
+#
+# Then checks every band below on OUT/data and prints one line per check:
+#   PASS / FAIL / KNOWN (a failing check of a band listed in KNOWN below).
+# Exit status (default mode): 0 when no check fails outside KNOWN, 1 otherwise.
+# With --known: 0 when every band in KNOWN still fails somewhere (the difference is
+# still there), 1 when one no longer fails, so that a difference that disappears is
+# noticed and taken off the list (here and in paper/reproduction.tex).
+# --tex FILE also writes the results as a LaTeX table (booktabs) for the report.
+#
+# The speeds are those of the gait table (CMakeLists.txt, HORSE_GAIT_SPEEDS); the gaits
+# at 5.2, 6.8 and 7.4 m/s are needed whatever the list (the paper's disturbance
+# experiments). A gait file that is missing is a FAIL naming the file.
+#
+# The bands. Sources: the paper (Herr & McMahon 2001, ../shared/reference/
+# galloping-horse-model.txt) and ../shared/reference/facts.md (line numbers). Band
+# widths that the paper does not give were fixed in issue 4 before the final gait
+# table was run; a band is never widened to make a result pass.
+#   freq        stride frequency within +-5 % of 1 / 0.447 s = 2.237 Hz: the model's
+#               total cycle time "approximately" the sum of its two retraction delays,
+#               37 ms + 0.41 s (paper sec. 3.1; facts.md:82-83). Width: ours (issue 4).
+#   freq_range  stride frequency varies by less than 10 % over the speeds,
+#               (max - min) / min < 0.10: galloping animals change it by less than 10 %
+#               while speed doubles (Heglund & Taylor 1988, paper sec. 3.1;
+#               facts.md:84-85).
+#   stride      relative stride length s/l0 within 20 % of Alexander's 2.3 U^0.6 at the
+#               gait's Froude number (Alexander 1976 [lit], the paper's Fig. 8b;
+#               facts.md:89-90). Width: issue 4.
+#   onset_L     kinematic retraction onset of each limb L within 15 percentage points
+#               of the horse's 80, 60, 70, 70 % (hind1 of aerial time, hind2, fore1,
+#               fore2 of their intervals; paper Figs. 2-5; facts.md:91-95). The
+#               kinematic onset is compared, because the horse's onsets were read from
+#               film (docs/figures.md). Width: issue 4.
+#   penetration foot penetration 0.1-0.6 cm: the cycle-mean deepest penetration at least
+#               0.1 cm and the deepest of all at most 0.6 cm, around the paper's
+#               "~0.3 cm" (paper Fig. 1 caption; facts.md:27). Width: issue 4.
+#   k_leg       k_leg = F_max / delta_l (eq. 3) within 22-40 kN/m, trotting horses of
+#               this size (Farley, Glasheen & McMahon 1993, paper sec. 2.4.3;
+#               facts.md:67).
+#   disturb     at 6.8 m/s, after the Fig. 7 cut (964 -> 698 kN/m at 3 s), a new stable
+#               limit cycle starts within 10 cycles (paper Fig. 7: "at 8 seconds, or 10
+#               galloping cycles after"; facts.md:76-77). Stable: the strict criterion of
+#               horse check (no trend, p < .05, and every cycle clean); the trend test
+#               alone is printed for information.
+#   cut20       at 5.2, 6.8 and 7.4 m/s a 20 % cut of the ground stiffness is survived
+#               (a stable 20-cycle window within 20 cycles; paper sec. 2.4.4;
+#               facts.md:78). Strict criterion, as for disturb.
+#   co_fit      the C_o that makes our cost of transport C_o / (t_c u) (eq. A2) equal the
+#               horse reference (docs/figures.md) lies within Table 2's measured
+#               C_o +- s.e.m. at the measured speeds around u (Kram & Taylor 1990, the
+#               paper's Table 2: 5.0 0.174+-0.015, 6.0 0.179+-0.007, 7.0 0.184+-0.008
+#               J/N; facts.md:100-101). The same band as horse table's fit_in_band.
+set -u
+
+# Bands whose failure is a known difference of this reproduction, with its likely
+# cause. Keep in step with the list of differences in paper/reproduction.tex.
+declare -A KNOWN=(
+    [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at most speeds: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
+)
+
+known_mode=0
+check_only=0
+tex=""
+while [ $# -gt 0 ]; do
+    case "$1" in
+    --known) known_mode=1; shift ;;
+    --check-only) check_only=1; shift ;;
+    --tex) tex=$2; shift 2 ;;
+    --) shift; break ;;
+    -*) echo "test_bands.sh: unknown option '$1'" >&2; exit 2 ;;
+    *) break ;;
+    esac
+done
+if [ $# -lt 4 ]; then
+    echo "usage: test_bands.sh [--known] [--check-only] [--tex FILE] HORSE GAIT_DIR OUT SPEED..." >&2
+    exit 2
+fi
+root=$(cd "$(dirname "$0")/.." && pwd)
+# Paths relative to the repository when inside it, as make figures names them: the
+# commands figures.sh records for its freshness check must be the same from ctest.
+relroot() {
+    local p=$1
+    case $p in /*) ;; *) p=$PWD/$p ;; esac
+    case $p in "$root"/*) echo "${p#"$root"/}" ;; *) echo "$p" ;; esac
+}
+horse=$(relroot "$1")
+gait_dir=$(relroot "$2")
+out=$(relroot "$3")
+[ -z "$tex" ] || tex=$(relroot "$tex")
+shift 3
+cd "$root" || exit 1
+data=$out/data
+
+# The speeds: the table's, and those the disturbance bands need.
+speeds=()
+for u in "$@" 5.2 6.8 7.4; do
+    case " ${speeds[*]} " in *" $u "*) ;; *) speeds+=("$u") ;; esac
+done
+# In numeric order.
+mapfile -t speeds < <(printf '%s\n' "${speeds[@]}" | sort -g)
+
+# ------------------------------------------------------------ results
+R_BAND=()
+R_STATUS=()
+R_TEXT=()
+R_EVAL=()
+record() {   # band status text [evaluated: 1, or 0 when its data is missing]
+    R_BAND+=("$1")
+    R_STATUS+=("$2")
+    R_TEXT+=("$3")
+    R_EVAL+=("${4:-1}")
+}
+# is EXPR: awk's truth of a numeric expression (false for nan or an empty value).
+is() {
+    awk "BEGIN { exit !($1) }" 2>/dev/null
+}
+# csv FILE COLUMN [KEYCOL KEYVAL]: the value in COLUMN of the first data row (or of the
+# first row whose KEYCOL is KEYVAL); empty when the file or the column is missing.
+csv() {
+    [ -f "$1" ] || return 0
+    awk -F, -v col="$2" -v kc="${3:-}" -v kv="${4:-}" '
+        /^#/ { next }
+        !head { for (i = 1; i <= NF; i++) { idx[$i] = i } head = 1; next }
+        { if (kc == "" || $(idx[kc]) == kv) { if (col in idx) print $(idx[col]); exit } }' "$1"
+}
+num() {   # a value fit for awk: a number, or "nan"
+    case "$1" in
+    ''|nan|-nan|inf|-inf) echo nan ;;
+    *) echo "$1" ;;
+    esac
+}
+fmt() {   # fmt FORMAT VALUE
+    awk -v v="$2" "BEGIN { if (v == \"nan\" || v == \"\") print \"nan\"; else printf \"$1\", v }"
+}
+
+# ------------------------------------------------------------ the gaits
+present=()
+for u in "${speeds[@]}"; do
+    f=$gait_dir/gallop-$u.ini
+    if [ -f "$f" ]; then
+        present+=("$u")
+    else
+        record gait_table FAIL "$f is missing: no band at $u m/s can be checked" 0
+    fi
+done
+
+if [ $check_only = 0 ] && [ ${#present[@]} -gt 0 ]; then
+    echo "test_bands: experiments/figures.sh --data-only on ${present[*]} m/s into $out (fresh jobs are skipped)"
+    HORSE=$horse GAIT_DIR=$gait_dir OUT=$out SPEEDS="${present[*]}" DISTURB_GAIT=gallop-6.8 \
+        bash "$root/experiments/figures.sh" --data-only
+    rc=$?
+    [ $rc -eq 0 ] || record experiments FAIL "experiments/figures.sh --data-only exit $rc (see its output above and $out/logs/); the bands check the data that exists" 0
+fi
+
+# ------------------------------------------------------------ per-speed bands
+f_lo=$(awk 'BEGIN { printf "%.4f", 0.95 / 0.447 }')
+f_hi=$(awk 'BEGIN { printf "%.4f", 1.05 / 0.447 }')
+freqs=()
+limbs=(hind1 hind2 fore1 fore2)
+horse_onset=(80 60 70 70)
+for u in "${present[@]}"; do
+    s=gallop-$u
+    sweep=$data/sweep/$s.csv
+    if [ ! -f "$sweep" ]; then
+        for b in freq stride penetration k_leg co_fit; do
+            record "$b" FAIL "$u m/s: $sweep is missing (horse sweep did not finish)" 0
+        done
+    else
+        f=$(num "$(csv "$sweep" stride_frequency_hz)")
+        freqs+=("$f")
+        if is "$f >= $f_lo && $f <= $f_hi"; then st=PASS; else st=FAIL; fi
+        record freq $st "$u m/s: stride frequency $(fmt %.3f "$f") Hz, band [$f_lo, $f_hi] Hz"
+
+        r=$(num "$(csv "$sweep" relative_stride_length)")
+        a=$(num "$(csv "$sweep" alexander_relative_stride_length)")
+        d=$(awk -v r="$r" -v a="$a" 'BEGIN { if (r == "nan" || a == "nan") print "nan"; else printf "%.1f", 100 * (r / a - 1) }')
+        if is "$d >= -20 && $d <= 20"; then st=PASS; else st=FAIL; fi
+        record stride $st "$u m/s: s/l0 $(fmt %.2f "$r") against Alexander's $(fmt %.2f "$a"): $d %, band +-20 %"
+
+        pm=$(num "$(csv "$sweep" penetration_cm)")
+        px=$(num "$(csv "$sweep" max_penetration_cm)")
+        if is "$pm >= 0.1 && $px <= 0.6"; then st=PASS; else st=FAIL; fi
+        record penetration $st "$u m/s: penetration $(fmt %.2f "$pm") cm (cycle mean), $(fmt %.2f "$px") cm (deepest), band 0.1-0.6 cm"
+
+        k=$(num "$(csv "$sweep" k_leg_n_per_m)")
+        if is "$k >= 22000 && $k <= 40000"; then st=PASS; else st=FAIL; fi
+        record k_leg $st "$u m/s: k_leg $(fmt %.1f "$(awk -v k="$k" 'BEGIN { print (k == "nan") ? "nan" : k / 1000 }')") kN/m, band 22-40 kN/m"
+
+        # Table 2's band at the mean speed: the two measured speeds around it (the end
+        # one beyond them), min(mean - sem) to max(mean + sem); as experiments/table.c.
+        um=$(num "$(csv "$sweep" mean_speed_m_s)")
+        co=$(num "$(csv "$sweep" co_match_horse_j_per_n)")
+        band=$(awk -v u="$um" 'BEGIN {
+            s[0] = 5.0; c[0] = 0.174; e[0] = 0.015
+            s[1] = 6.0; c[1] = 0.179; e[1] = 0.007
+            s[2] = 7.0; c[2] = 0.184; e[2] = 0.008
+            if (u == "nan") { print "nan nan"; exit }
+            k = 0; while (k < 1 && u > s[k + 1]) k++
+            a = k; b = k + 1
+            if (u <= s[0]) a = b = 0
+            if (u >= s[2]) a = b = 2
+            lo = c[a] - e[a]; if (c[b] - e[b] < lo) lo = c[b] - e[b]
+            hi = c[a] + e[a]; if (c[b] + e[b] > hi) hi = c[b] + e[b]
+            printf "%.3f %.3f", lo, hi }')
+        lo=${band% *}
+        hi=${band#* }
+        if is "$co >= $lo && $co <= $hi"; then st=PASS; else st=FAIL; fi
+        record co_fit $st "$u m/s: C_o fit $(fmt %.3f "$co") J/N at u = $(fmt %.2f "$um") m/s, Table 2 band [$lo, $hi] J/N"
+    fi
+
+    onsets=$data/phases/$s/onsets.csv
+    for i in 0 1 2 3; do
+        L=${limbs[i]}
+        if [ ! -f "$onsets" ]; then
+            record "onset_$L" FAIL "$u m/s: $onsets is missing (horse phases did not finish)" 0
+            continue
+        fi
+        kin=$(num "$(csv "$onsets" kinematic_onset_mean_pct limb "$L")")
+        ctl=$(num "$(csv "$onsets" onset_mean_pct limb "$L")")
+        h=${horse_onset[i]}
+        if is "$kin >= $h - 15 && $kin <= $h + 15"; then st=PASS; else st=FAIL; fi
+        record "onset_$L" $st "$u m/s: $L kinematic onset $(fmt %.0f "$kin") % (controller $(fmt %.0f "$ctl") %), horse $h %, band +-15 points"
+    done
+
+    case "$u" in
+    5.2|6.8|7.4)
+        cut=$data/cut/$s.csv
+        if [ ! -f "$cut" ]; then
+            record cut20 FAIL "$u m/s: $cut is missing (horse cut did not finish)" 0
+        else
+            sv=$(num "$(csv "$cut" survived_20pct)")
+            rc20=$(csv "$cut" recovery_cycles_20pct)
+            base=$(csv "$cut" baseline_stable)
+            lc=$(num "$(csv "$cut" largest_cut)")
+            svp=$(csv "$cut" survived_20pct_paper)
+            if is "$sv == 1"; then st=PASS; else st=FAIL; fi
+            record cut20 $st "$u m/s: 20 % cut survived $sv (recovery cycle $rc20; baseline stable $base; largest cut $(fmt %.0f "$(awk -v c="$lc" 'BEGIN { print (c == "nan") ? "nan" : 100 * c }')") %; by the trend test alone: $svp)"
+        fi
+        ;;
+    esac
+done
+
+# Stride frequency over the speeds.
+if [ ${#freqs[@]} -ge 2 ]; then
+    spread=$(printf '%s\n' "${freqs[@]}" | awk '
+        $1 == "nan" { bad = 1 } $1 != "nan" { if (n == 0 || $1 < lo) lo = $1; if (n == 0 || $1 > hi) hi = $1; n++ }
+        END { if (bad || n < 2) print "nan"; else printf "%.1f %.3f %.3f", 100 * (hi - lo) / lo, lo, hi }')
+    p=${spread%% *}
+    if is "$p < 10"; then st=PASS; else st=FAIL; fi
+    record freq_range $st "${#freqs[@]} speeds: stride frequency from $(echo "$spread" | awk '{ print $2 " to " $3 }') Hz, a change of $p %, band < 10 %"
+else
+    record freq_range FAIL "fewer than two gaits with a horse sweep row: the change over speed cannot be checked" 0
+fi
+
+# The Fig. 7 disturbance at 6.8 m/s.
+sum=$data/disturb/gallop-6.8/disturb_summary.csv
+if [ -f "$gait_dir/gallop-6.8.ini" ]; then
+    if [ ! -f "$sum" ]; then
+        record disturb FAIL "$sum is missing (horse disturb did not finish)" 0
+    else
+        fell=$(csv "$sum" fell)
+        rec=$(csv "$sum" recovered)
+        cyc=$(num "$(csv "$sum" recovery_cycle)")
+        cycp=$(csv "$sum" recovery_cycle_paper)
+        if is "$fell == 0 && $rec == 1 && $cyc >= 0 && $cyc <= 10"; then st=PASS; else st=FAIL; fi
+        record disturb $st "6.8 m/s: fell $fell, new stable limit cycle from cycle $cyc after the cut (-1: none within 30), band <= 10 cycles; by the trend test alone: cycle $cycp"
+    fi
+fi
+
+# ------------------------------------------------------------ report
+n_fail=0
+n_known=0
+n_pass=0
+declare -A band_failed=() band_checked=()
+for k in "${!R_BAND[@]}"; do
+    b=${R_BAND[k]}
+    st=${R_STATUS[k]}
+    [ "${R_EVAL[k]}" = 1 ] && band_checked[$b]=1
+    if [ "$st" = FAIL ] && [ "${R_EVAL[k]}" = 1 ]; then
+        band_failed[$b]=1
+        if [ -n "${KNOWN[$b]+x}" ]; then
+            st=KNOWN
+            R_STATUS[k]=KNOWN
+        fi
+    fi
+    case $st in
+    PASS) n_pass=$((n_pass + 1)) ;;
+    FAIL) n_fail=$((n_fail + 1)) ;;
+    KNOWN) n_known=$((n_known + 1)) ;;
+    esac
+    printf '%-5s %-12s %s\n' "$st" "$b" "${R_TEXT[k]}"
+done
+for b in "${!KNOWN[@]}"; do
+    echo "known difference $b: ${KNOWN[$b]}"
+done
+echo "test_bands: $n_pass passed, $n_fail failed, $n_known known differences"
+
+if [ -n "$tex" ]; then
+    # One row a check; % and _ escaped for LaTeX.
+    {
+        echo "% written by tests/test_bands.sh from $data; do not edit"
+        echo "\\begin{longtable}{@{}llp{0.68\\textwidth}@{}}"
+        echo "\\toprule band & result & check \\\\ \\midrule \\endhead"
+        for k in "${!R_BAND[@]}"; do
+            printf '%s & %s & %s \\\\\n' "${R_BAND[k]}" "${R_STATUS[k]}" "${R_TEXT[k]}"
+        done
+        echo "\\bottomrule"
+        echo "\\end{longtable}"
+    } | sed -e 's/_/\\_/g' -e 's/%/\\%/g' -e 's/^\\% written/% written/' -e 's/+-/$\\pm$/g' \
+            -e 's/->/$\\to$/g' -e 's/<=/$\\le$/g' -e 's/ < / $<$ /g' >"$tex.tmp" && mv "$tex.tmp" "$tex"
+fi
+
+if [ $known_mode = 1 ]; then
+    gone=0
+    for b in "${!KNOWN[@]}"; do
+        if [ -z "${band_checked[$b]+x}" ]; then
+            echo "FAILED: the known difference '$b' could not be checked: its data is missing (see above)"
+            gone=1
+        elif [ -z "${band_failed[$b]+x}" ]; then
+            echo "FAILED: the known difference '$b' has disappeared (every check of it passes):"
+            echo "        take it off KNOWN in tests/test_bands.sh and off the list in paper/reproduction.tex"
+            gone=1
+        else
+            echo "still there: known difference $b"
+        fi
+    done
+    exit $gone
+fi
+[ $n_fail -eq 0 ]

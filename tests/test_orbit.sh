@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Periodic orbits of the committed gaits (docs/orbit.md):
+# (b) `horse orbit` converges, to a residual below its tolerance (1e-8 in the
+#     state's units), with the trivial multiplier within 1e-3 of 1 along the
+#     flow and every other multiplier inside the unit circle;
+# (c) a run started from the orbit's --write-start file stays on it: over 5
+#     cycles each hind1 touchdown state differs from the previous one by less
+#     than 1e-6 (max-norm; m, rad, m/s, rad/s, s), at the orbit's accuracy.
+#     For scale, the same gait from its usual airborne start drifts by 1e-3 to
+#     1e-1 per cycle after 20 s.
+# Usage: test_orbit.sh HORSE_BINARY GAIT_DIR SPEED...  (as test_gaits.sh)
+set -u
+horse=$1
+dir=$2
+shift 2
+speeds=("$@")
+if [ "${#speeds[@]}" -eq 0 ]; then
+    echo "test_orbit.sh: no speeds given" >&2
+    exit 2
+fi
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+for u in "${speeds[@]}"; do
+    gait=$dir/gallop-$u.ini
+    if [ ! -f "$gait" ]; then
+        fail "$gait is missing from the gait table"
+        continue
+    fi
+    start=$tmp/start-$u.ini
+    "$horse" orbit "$gait" --json --write-start "$start" > "$tmp/orbit.json"
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit exit $status"; continue; fi
+    python3 - "$tmp/orbit.json" "$u" <<'EOF' && pass || failed=$((failed + 1))
+import json, math, sys
+o = json.load(open(sys.argv[1]))
+u = sys.argv[2]
+bad = []
+if not o["converged"] or not o["residual"] < o["tolerance"] or o["tolerance"] > 1e-8:
+    bad.append("residual %g, tolerance %g" % (o["residual"], o["tolerance"]))
+m = o["multipliers"]
+t = o["trivial_index"]
+if abs(m[t][0] - 1) > 1e-3 or abs(m[t][1]) > 1e-3 or o["trivial_alignment"] < 0.99:
+    bad.append("trivial multiplier %s, alignment %g" % (m[t], o["trivial_alignment"]))
+worst = max(math.hypot(*z) for j, z in enumerate(m) if j != t)
+if not worst < 1 or abs(worst - o["max_modulus"]) > 1e-12:
+    bad.append("largest non-trivial modulus %g (max_modulus %g)" % (worst, o["max_modulus"]))
+if len(m) != o["dimension"]:
+    bad.append("%d multipliers for dimension %d" % (len(m), o["dimension"]))
+print("%s m/s: residual %.2e, period %.9f s, max_modulus %.6f, %d multipliers"
+      % (u, o["residual"], o["period"], o["max_modulus"], len(m)))
+for b in bad:
+    print("FAILED: %s m/s: %s" % (u, b))
+sys.exit(1 if bad else 0)
+EOF
+    "$horse" orbit "$start" --follow 5 --json > "$tmp/follow.json"
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow from the start file, exit $status"; continue; fi
+    python3 - "$tmp/follow.json" "$u" <<'EOF' && pass || failed=$((failed + 1))
+import json, sys
+f = json.load(open(sys.argv[1]))
+u = sys.argv[2]
+drift = [c["drift"] for c in f["cycles"]]
+print("%s m/s: drift per cycle from the orbit's start: %s" % (u, " ".join("%.1e" % d for d in drift)))
+if not max(drift) < 1e-6:
+    print("FAILED: %s m/s: a run from the orbit's start drifts by %g in a cycle (bound 1e-6)"
+          % (u, max(drift)))
+    sys.exit(1)
+EOF
+done
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
