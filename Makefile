@@ -6,7 +6,8 @@ BUILD_ASAN ?= build-asan
 JOBS       ?= 2
 
 DEBIAN_PACKAGES := libsimbody-dev libsuitesparse-dev gnuplot-nox libinih-dev \
-                   libgsl-dev liblapacke-dev libmujoco-dev cmake g++ pkg-config
+                   libgsl-dev liblapacke-dev libmujoco-dev cmake g++ pkg-config \
+                   python3 perl
 
 # The report (make paper): pdflatex with booktabs, longtable, hyperref, installed
 # without their recommended packages (about 265 MB on Debian 12).
@@ -55,9 +56,10 @@ figures: all
 	    echo "figures: no figure exists yet (experiments/figures.sh is not written); nothing was made"; \
 	fi
 
-# BENCH_GAIT: the gallop timed (the paper's 6.8 m/s); BENCH_FLAGS=--figures also
+# BENCH_GAIT: the gallop timed (the paper names 6.8 m/s; until the table has a stable
+# gait there, the fastest it has); BENCH_FLAGS=--figures also
 # times experiments/figures.sh --force (long: it redoes every figure).
-BENCH_GAIT ?= experiments/gaits/gallop-6.8.ini
+BENCH_GAIT ?= experiments/gaits/gallop-6.4.ini
 BENCH_FLAGS ?=
 bench: all
 	$(BUILD)/horse bench $(BENCH_GAIT) --all $(BENCH_FLAGS) --json-out $(BUILD)/bench.json

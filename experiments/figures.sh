@@ -23,10 +23,12 @@
 #   phases and sweep of every gait; disturb of DISTURB_GAIT if its file exists); no
 #   sequence, tables or figures, and FIG_GAIT need not exist.
 #
-# Environment: HORSE (default build/horse), JOBS (default nproc), SPEEDS (default the
-# paper's nine speeds of make gaits), FIG_GAIT (the gait of Figs. 2-6, default
-# gallop-6.8), DISTURB_GAIT (Fig. 7, default gallop-6.8: the paper's 6.8 m/s), GAIT_DIR
-# (where the gallop-U.ini files are, default experiments/gaits), OUT (default figures/out).
+# Environment: HORSE (default build/horse), JOBS (default nproc), SPEEDS (default: those
+# of the paper's nine speeds whose gait is in GAIT_DIR; the missing ones are named),
+# FIG_GAIT (the gait of Figs. 2-6) and DISTURB_GAIT (Fig. 7), both by default gallop-6.8,
+# the paper's speed, or the fastest gait below it when 6.8 m/s has none
+# (experiments/figure_gaits.sh), GAIT_DIR (where the gallop-U.ini files are, default
+# experiments/gaits), OUT (default figures/out).
 set -uo pipefail
 
 cd "$(dirname "$0")/.." || exit 1
@@ -34,10 +36,9 @@ ROOT=$(pwd)
 
 HORSE=${HORSE:-build/horse}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-SPEEDS=${SPEEDS:-"5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"}
-FIG_GAIT=${FIG_GAIT:-gallop-6.8}
-DISTURB_GAIT=${DISTURB_GAIT:-gallop-6.8}
 GAIT_DIR=${GAIT_DIR:-experiments/gaits}
+# SPEEDS, FIG_GAIT, DISTURB_GAIT and GAIT_NOTE.
+. experiments/figure_gaits.sh
 OUT=${OUT:-figures/out}
 DATA=$OUT/data
 TABLES=$OUT/tables
@@ -48,7 +49,7 @@ DATA_ONLY=0
 export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-0}
 
 usage() {
-    sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -86,11 +87,12 @@ for u in $SPEEDS; do
     if [ -f "$f" ]; then GAITS+=("$f"); else missing+=("$f"); fi
 done
 if [ ${#missing[@]} -gt 0 ]; then
-    echo "figures: the committed gait table is incomplete; missing:" >&2
+    echo "figures: SPEEDS names gaits that do not exist:" >&2
     printf '  %s\n' "${missing[@]}" >&2
-    echo "figures: (make gaits searches them; SPEEDS=... selects fewer speeds)" >&2
     exit 1
 fi
+[ ${#GAITS[@]} -gt 0 ] || die "no gait file gallop-U.ini in $GAIT_DIR"
+[ -z "$GAIT_NOTE" ] || echo "figures: note: $GAIT_NOTE"
 if [ $DATA_ONLY = 0 ]; then
     for g in "$FIG_GAIT" "$DISTURB_GAIT"; do
         [ -f "$GAIT_DIR/$g.ini" ] || die "$GAIT_DIR/$g.ini (FIG_GAIT / DISTURB_GAIT) does not exist"

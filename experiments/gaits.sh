@@ -57,6 +57,15 @@ if [ ! -x "$horse" ]; then
 fi
 mkdir -p "$dir"
 
+# A speed is done when its gait passes `horse check` (stable, every cycle clean) and
+# its mean speed is within 2 % of the target (the search's tolerance, issue 3).
+passes() {
+    local report
+    report=$("$horse" check "$1") || return 1
+    awk '/^mean_speed:/ { e = $0; sub(/.*error /, "", e); sub(/ %.*/, "", e)
+                          ok = (e + 0 <= 2 && e + 0 >= -2) }
+         END { exit !ok }' <<<"$report"
+}
 # The gait without its command-line comment (which names --resume and
 # --threads): what decides whether a speed's result changed.
 gait_text() { [ -f "$1" ] && grep -v '^; command line:' "$1"; }
@@ -76,12 +85,12 @@ for u in "${speeds[@]}"; do
     else
         args=(--population "$population" --generations "$generations" --base "$previous")
     fi
-    # A speed counts as done when its gait passes `horse check`. Until then
+    # A speed counts as done when its gait passes. Until then
     # the search is extended by `extend` generations at a time (resuming its
     # own checkpoint), up to max_generations; the chain then goes on either
     # way, and the file's comments and `horse check` tell the result.
-    if [ -f "$out" ] && "$horse" check "$out" > /dev/null; then
-        echo "gaits: $u m/s: $out exists and passes horse check, skipped"
+    if [ -f "$out" ] && passes "$out"; then
+        echo "gaits: $u m/s: $out exists and passes horse check within 2 % of its speed, skipped"
     else
         g=${args[3]}
         while :; do
@@ -97,12 +106,12 @@ for u in "${speeds[@]}"; do
                 echo "gaits: the search at $u m/s stopped (exit $status); rerun to continue" >&2
                 exit "$status"
             fi
-            if "$horse" check "$out" > /dev/null; then
-                echo "gaits: $u m/s passes horse check after $g generations"
+            if passes "$out"; then
+                echo "gaits: $u m/s passes horse check within 2 % of its speed after $g generations"
                 break
             fi
             if [ "$g" -ge "$max_generations" ]; then
-                echo "gaits: $u m/s does NOT pass horse check after $g generations; going on" >&2
+                echo "gaits: $u m/s does NOT pass (horse check, 2 % of its speed) after $g generations; going on" >&2
                 break
             fi
             g=$((g + extend))

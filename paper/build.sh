@@ -5,12 +5,12 @@
 #   bash paper/build.sh        (make paper runs make figures first)
 #
 # Environment: FIGURES_OUT (the figures directory, default figures/out), HORSE (default
-# build/horse), GAIT_DIR (default experiments/gaits), SPEEDS (default the nine speeds),
-# DISTURB_GAIT (default gallop-6.8), FIG_GAIT (default gallop-6.8): the same as
-# experiments/figures.sh.
+# build/horse), GAIT_DIR (default experiments/gaits), SPEEDS, DISTURB_GAIT, FIG_GAIT:
+# as experiments/figures.sh, with the same defaults (experiments/figure_gaits.sh).
 #
 # Generated into paper/build/ (with LaTeX's own files):
 #   numbers.tex  the numbers the text quotes (figures/numbers.sh)
+#   gaits.tex    the gaits of the figures and the speeds the gait table lacks
 #   bands.tex    the tolerance bands and their results (tests/test_bands.sh --check-only)
 #   jobs.txt     the command of every figure job (experiments/figures.sh --list)
 set -euo pipefail
@@ -19,9 +19,7 @@ cd "$(dirname "$0")/.."
 OUT=${FIGURES_OUT:-figures/out}
 HORSE=${HORSE:-build/horse}
 GAIT_DIR=${GAIT_DIR:-experiments/gaits}
-SPEEDS=${SPEEDS:-"5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"}
-DISTURB_GAIT=${DISTURB_GAIT:-gallop-6.8}
-FIG_GAIT=${FIG_GAIT:-gallop-6.8}
+. experiments/figure_gaits.sh
 B=paper/build
 T0=$SECONDS
 
@@ -40,6 +38,15 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 mkdir -p "$B"
+# Which gaits the figures use, and what the gait table lacks (experiments/figure_gaits.sh).
+{
+    echo "% written by paper/build.sh; do not edit"
+    echo "\\newcommand{\\FigGait}{$FIG_GAIT}"
+    echo "\\newcommand{\\DisturbGaitName}{$DISTURB_GAIT}"
+    echo "\\newcommand{\\MissingSpeeds}{${MISSING_SPEEDS:-none}}"
+    echo "\\newcommand{\\GaitNote}{${GAIT_NOTE:-}}"
+} >"$B/gaits.tex.tmp"
+mv "$B/gaits.tex.tmp" "$B/gaits.tex"
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"
 mv "$B/numbers.tex.tmp" "$B/numbers.tex"
 # The bands' verdicts go into the report whatever they are; the test is ctest's job.

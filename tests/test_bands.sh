@@ -4,7 +4,7 @@
 #   test_bands.sh [--known] [--check-only] [--tex FILE] HORSE GAIT_DIR OUT SPEED...
 #
 # First runs experiments/figures.sh --data-only (horse cut, phases and sweep of every
-# gait, horse disturb of gallop-6.8) with GAIT_DIR and OUT. figures.sh skips every job
+# gait, horse disturb of the Fig. 7 gait) with GAIT_DIR and OUT. figures.sh skips every job
 # whose output in OUT/data is fresh, so after `make figures` (OUT = figures/out) this
 # costs nothing; from a clean clone it runs the experiments (JOBS at a time, default
 # nproc). --check-only skips that step and reads OUT/data as it is.
@@ -17,9 +17,9 @@
 # noticed and taken off the list (here and in paper/reproduction.tex).
 # --tex FILE also writes the results as a LaTeX table (booktabs) for the report.
 #
-# The speeds are those of the gait table (CMakeLists.txt, HORSE_GAIT_SPEEDS); the gaits
-# at 5.2, 6.8 and 7.4 m/s are needed whatever the list (the paper's disturbance
-# experiments). A gait file that is missing is a FAIL naming the file.
+# The speeds are those of the gait table (CMakeLists.txt, HORSE_GAIT_SPEEDS), and 5.2,
+# 6.8 and 7.4 m/s (the paper's disturbance experiments) when their gaits exist. The
+# band gait_table fails, naming them, while any of the paper's nine speeds has no gait.
 #
 # The bands. Sources: the paper (Herr & McMahon 2001, ../shared/reference/
 # galloping-horse-model.txt) and ../shared/reference/facts.md (line numbers). Band
@@ -46,7 +46,10 @@
 #   k_leg       k_leg = F_max / delta_l (eq. 3) within 22-40 kN/m, trotting horses of
 #               this size (Farley, Glasheen & McMahon 1993, paper sec. 2.4.3;
 #               facts.md:67).
-#   disturb     at 6.8 m/s, after the Fig. 7 cut (964 -> 698 kN/m at 3 s), a new stable
+#   gait_table  a committed gait at each of the paper's nine speeds, 5.0-7.8 m/s (paper
+#               Table 1; issue 3).
+#   disturb     at 6.8 m/s (or, while 6.8 m/s has no gait, at the gait make figures
+#               draws Fig. 7 with, named in the result), after the Fig. 7 cut (964 -> 698 kN/m at 3 s), a new stable
 #               limit cycle starts within 10 cycles (paper Fig. 7: "at 8 seconds, or 10
 #               galloping cycles after"; facts.md:76-77). Stable: the strict criterion of
 #               horse check (no trend, p < .05, and every cycle clean); the trend test
@@ -64,6 +67,7 @@ set -u
 # Bands whose failure is a known difference of this reproduction, with its likely
 # cause. Keep in step with the list of differences in paper/reproduction.tex.
 declare -A KNOWN=(
+    [gait_table]="the search found no gait at 6.8 m/s and above that passes horse check: the best candidates at 6.8 and 7.2 m/s (experiments/gaits/unstable/) gallop but grow a period-2 oscillation in which hind1 lands before its retraction on alternate strides"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at most speeds: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
@@ -145,17 +149,27 @@ fmt() {   # fmt FORMAT VALUE
 # ------------------------------------------------------------ the gaits
 present=()
 for u in "${speeds[@]}"; do
-    f=$gait_dir/gallop-$u.ini
-    if [ -f "$f" ]; then
-        present+=("$u")
-    else
-        record gait_table FAIL "$f is missing: no band at $u m/s can be checked" 0
-    fi
+    [ -f "$gait_dir/gallop-$u.ini" ] && present+=("$u")
 done
+# The table's goal is the paper's nine speeds; the disturbance gait is chosen as make
+# figures chooses it (the paper's 6.8 m/s, or the fastest gait below it).
+GAIT_DIR=$gait_dir
+SPEEDS="${present[*]}"
+unset FIG_GAIT DISTURB_GAIT
+. "$root/experiments/figure_gaits.sh"
+table_missing=()
+for u in $PAPER_SPEEDS; do
+    [ -f "$gait_dir/gallop-$u.ini" ] || table_missing+=("$u")
+done
+if [ ${#table_missing[@]} -eq 0 ]; then
+    record gait_table PASS "a gait at each of the paper's nine speeds ($PAPER_SPEEDS m/s)"
+else
+    record gait_table FAIL "no gait in $gait_dir at ${table_missing[*]} m/s of the paper's nine speeds: the bands at those speeds (and the cut20 checks at 6.8 and 7.4 m/s) are not checked"
+fi
 
 if [ $check_only = 0 ] && [ ${#present[@]} -gt 0 ]; then
     echo "test_bands: experiments/figures.sh --data-only on ${present[*]} m/s into $out (fresh jobs are skipped)"
-    HORSE=$horse GAIT_DIR=$gait_dir OUT=$out SPEEDS="${present[*]}" DISTURB_GAIT=gallop-6.8 \
+    HORSE=$horse GAIT_DIR=$gait_dir OUT=$out SPEEDS="${present[*]}" DISTURB_GAIT=$DISTURB_GAIT \
         bash "$root/experiments/figures.sh" --data-only
     rc=$?
     [ $rc -eq 0 ] || record experiments FAIL "experiments/figures.sh --data-only exit $rc (see its output above and $out/logs/); the bands check the data that exists" 0
@@ -261,9 +275,11 @@ else
     record freq_range FAIL "fewer than two gaits with a horse sweep row: the change over speed cannot be checked" 0
 fi
 
-# The Fig. 7 disturbance at 6.8 m/s.
-sum=$data/disturb/gallop-6.8/disturb_summary.csv
-if [ -f "$gait_dir/gallop-6.8.ini" ]; then
+# The Fig. 7 disturbance: at 6.8 m/s, or at the gait make figures uses in its place.
+sum=$data/disturb/$DISTURB_GAIT/disturb_summary.csv
+du=${DISTURB_GAIT#gallop-}
+if [ "$du" = 6.8 ]; then dnote=""; else dnote=" (in place of the paper's 6.8 m/s, which has no gait)"; fi
+if [ -f "$gait_dir/$DISTURB_GAIT.ini" ]; then
     if [ ! -f "$sum" ]; then
         record disturb FAIL "$sum is missing (horse disturb did not finish)" 0
     else
@@ -272,7 +288,7 @@ if [ -f "$gait_dir/gallop-6.8.ini" ]; then
         cyc=$(num "$(csv "$sum" recovery_cycle)")
         cycp=$(csv "$sum" recovery_cycle_paper)
         if is "$fell == 0 && $rec == 1 && $cyc >= 0 && $cyc <= 10"; then st=PASS; else st=FAIL; fi
-        record disturb $st "6.8 m/s: fell $fell, new stable limit cycle from cycle $cyc after the cut (-1: none within 30), band <= 10 cycles; by the trend test alone: cycle $cycp"
+        record disturb $st "$du m/s$dnote: fell $fell, new stable limit cycle from cycle $cyc after the cut (-1: none within 30), band <= 10 cycles; by the trend test alone: cycle $cycp"
     fi
 fi
 

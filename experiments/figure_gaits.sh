@@ -1,0 +1,53 @@
+# Which gaits the figures, the report and the tolerance bands use. Sourced (bash) by
+# experiments/figures.sh, paper/build.sh and tests/test_bands.sh, so that all three
+# agree. Reads GAIT_DIR, SPEEDS, FIG_GAIT and DISTURB_GAIT when set; sets:
+#
+#   PAPER_SPEEDS   the paper's nine speeds (m/s), the goal of the gait table
+#   SPEEDS         when unset: those of PAPER_SPEEDS whose gallop-U.ini is in GAIT_DIR
+#   MISSING_SPEEDS those of PAPER_SPEEDS with no gait file (empty when SPEEDS was given)
+#   FIG_GAIT       when unset: gallop-6.8 (the paper's speed for Figs. 2-6), or, if the
+#                  table has no 6.8 m/s gait, the fastest gait of SPEEDS below 6.8 m/s
+#   DISTURB_GAIT   when unset: chosen as FIG_GAIT (Fig. 7 is at 6.8 m/s in the paper)
+#   GAIT_NOTE      a sentence naming every substitution, empty when there is none
+
+PAPER_SPEEDS="5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"
+GAIT_DIR=${GAIT_DIR:-experiments/gaits}
+MISSING_SPEEDS=""
+if [ -z "${SPEEDS:-}" ]; then
+    SPEEDS=""
+    for _u in $PAPER_SPEEDS; do
+        if [ -f "$GAIT_DIR/gallop-$_u.ini" ]; then
+            SPEEDS="${SPEEDS:+$SPEEDS }$_u"
+        else
+            MISSING_SPEEDS="${MISSING_SPEEDS:+$MISSING_SPEEDS }$_u"
+        fi
+    done
+fi
+
+# The stem of the paper's gait at 6.8 m/s, or of the fastest speed of SPEEDS below it.
+_paper_gait() {
+    local u best=""
+    for u in $SPEEDS; do
+        [ -f "$GAIT_DIR/gallop-$u.ini" ] || continue
+        if awk -v u="$u" 'BEGIN { exit !(u <= 6.8) }'; then
+            if [ -z "$best" ] || awk -v u="$u" -v b="$best" 'BEGIN { exit !(u > b) }'; then
+                best=$u
+            fi
+        fi
+    done
+    echo "gallop-${best:-6.8}"
+}
+GAIT_NOTE=""
+[ -z "$MISSING_SPEEDS" ] ||
+    GAIT_NOTE="the gait table has no gait at ${MISSING_SPEEDS// /, } m/s."
+if [ -z "${FIG_GAIT:-}" ]; then
+    FIG_GAIT=$(_paper_gait)
+    [ "$FIG_GAIT" = gallop-6.8 ] ||
+        GAIT_NOTE="${GAIT_NOTE:+$GAIT_NOTE }Figs. 2-6 use $FIG_GAIT in place of the paper's 6.8 m/s."
+fi
+if [ -z "${DISTURB_GAIT:-}" ]; then
+    DISTURB_GAIT=$(_paper_gait)
+    [ "$DISTURB_GAIT" = gallop-6.8 ] ||
+        GAIT_NOTE="${GAIT_NOTE:+$GAIT_NOTE }Fig. 7 uses $DISTURB_GAIT in place of the paper's 6.8 m/s."
+fi
+unset _u
