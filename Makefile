@@ -41,13 +41,13 @@ deps:
 	fi
 
 test: all
-	ctest --test-dir $(BUILD) --output-on-failure
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # AddressSanitizer + UBSan build in its own directory, then its tests.
 asan: deps
 	cmake -S . -B $(BUILD_ASAN) -DHORSE_SANITIZE=ON
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
-	ctest --test-dir $(BUILD_ASAN) --output-on-failure
+	ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
 
 figures: all
 	@if [ -f experiments/figures.sh ]; then \

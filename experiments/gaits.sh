@@ -57,10 +57,13 @@ if [ ! -x "$horse" ]; then
 fi
 mkdir -p "$dir"
 
-# A speed is done when its gait passes `horse check` (stable, every cycle clean) and
-# its mean speed is within 2 % of the target (the search's tolerance, issue 3).
+# A speed is done when its gait passes `horse check` (stable, every cycle clean) with
+# a mean speed within 2 % of the target (the search's tolerance, issue 3), and passes
+# it again over the 45 cycles after 40 s (as tests/test_gaits.sh: a gait can pass the
+# paper's 20 cycles after 5 s and then settle into an unclean period-2 gallop).
 passes() {
     local report
+    "$horse" check "$1" --transient 40 --cycles 45 > /dev/null || return 1
     report=$("$horse" check "$1") || return 1
     awk '/^mean_speed:/ { e = $0; sub(/.*error /, "", e); sub(/ %.*/, "", e)
                           ok = (e + 0 <= 2 && e + 0 >= -2) }
@@ -90,7 +93,7 @@ for u in "${speeds[@]}"; do
     # own checkpoint), up to max_generations; the chain then goes on either
     # way, and the file's comments and `horse check` tell the result.
     if [ -f "$out" ] && passes "$out"; then
-        echo "gaits: $u m/s: $out exists and passes horse check within 2 % of its speed, skipped"
+        echo "gaits: $u m/s: $out exists and passes (horse check after 5 s and 40 s, within 2 % of its speed), skipped"
     else
         g=${args[3]}
         while :; do
@@ -107,11 +110,11 @@ for u in "${speeds[@]}"; do
                 exit "$status"
             fi
             if passes "$out"; then
-                echo "gaits: $u m/s passes horse check within 2 % of its speed after $g generations"
+                echo "gaits: $u m/s passes (horse check after 5 s and 40 s, within 2 % of its speed) after $g generations"
                 break
             fi
             if [ "$g" -ge "$max_generations" ]; then
-                echo "gaits: $u m/s does NOT pass (horse check, 2 % of its speed) after $g generations; going on" >&2
+                echo "gaits: $u m/s does NOT pass (horse check after 5 s and 40 s, 2 % of its speed) after $g generations; going on" >&2
                 break
             fi
             g=$((g + extend))

@@ -13,6 +13,7 @@
 #include "gait_file.h"
 #include "horse.h"
 #include "interrupt.h"
+#include "orbit.h"
 #include "shooting.h"
 
 #define MAX_SETS 256
@@ -101,19 +102,24 @@ static int bad_usage(const char *fmt, const char *what)
     return HORSE_EXIT_BAD_INPUT;
 }
 
-static int parse_args(int argc, char **argv, orbit_args *a)
+static void default_args(orbit_args *a)
 {
     memset(a, 0, sizeof *a);
     a->segments = 8;
     a->max_iter = 10;
     a->tol = 1e-8;
-    a->accuracy = 1e-10;
+    a->accuracy = ORBIT_ACCURACY;
     a->coarse_accuracy = 1e-8;
     a->transient = 20.0;
     /* 1e-5, not smaller: the return map has kinks (see docs/orbit.md); at
      * 1e-6 the dominant multiplier came out 0.01 below what simulated
      * disturbances show, at 1e-5 it matched them. */
     a->fd_step = 1e-5;
+}
+
+static int parse_args(int argc, char **argv, orbit_args *a)
+{
+    default_args(a);
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
@@ -719,6 +725,146 @@ static int write_start(const orbit_args *a, const horse_config *cfg, const orbit
 
 /* ------------------------------------------------------------ main */
 
+/* A converged orbit: what cmd_orbit prints and writes. */
+typedef struct orbit_solution {
+    orbit_ctx c;
+    double x[MAX_CUTS * SHOOT_MAX_DIM];
+    shoot_result res;
+    double delta;                /* s, section to hind1 touchdown on the reference pass */
+    double speed;                /* m/s, mean over one period */
+    int coarse_steps;
+} orbit_solution;
+
+/* The reference pass and the two shooting stages; an exit status, with the
+ * message printed. */
+static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *sol)
+{
+    /* Three simulators: the gait's own accuracy for the transient, and the
+     * two shooting stages. Error-controlled Merson; events located to 1 % of
+     * the accuracy in time, so their timing error stays below the tolerance. */
+    horse_config fine = *cfg, coarse = *cfg;
+    fine.sim.integrator = coarse.sim.integrator = INTEGRATOR_RK_MERSON;
+    fine.sim.accuracy = a->accuracy;
+    fine.sim.event_window = a->accuracy * 1e-2;
+    coarse.sim.accuracy = a->coarse_accuracy;
+    coarse.sim.event_window = a->coarse_accuracy * 1e-2;
+    char err[512];
+    int rc;
+    horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
+    horse_sim *sim_coarse = sim_fine ? horse_sim_create(&coarse, err, sizeof err) : NULL;
+    horse_sim *sim_fast = sim_coarse ? horse_sim_create(cfg, err, sizeof err) : NULL;
+    orbit_ctx *c = &sol->c;
+    double *x = sol->x;
+    shoot_result *res = &sol->res;
+    shoot_jacobian *J = NULL;
+    double period = 0;
+    if (!sim_fast) {
+        fprintf(stderr, "horse orbit: %s: %s\n", a->gait, err);
+        rc = HORSE_EXIT_BAD_INPUT;
+        goto done;
+    }
+    memset(c, 0, sizeof *c);
+    c->m = a->segments;
+    c->sim = sim_coarse;
+    rc = reference(a, sim_fast, c, x, &period, &sol->delta);
+    if (rc != HORSE_EXIT_OK)
+        goto done;
+
+    shoot_problem p = {c->m, c->dim, c->cut, flow, phase, c};
+    J = shoot_jacobian_new(&p);
+    if (!J) {
+        fprintf(stderr, "horse orbit: out of memory\n");
+        rc = HORSE_EXIT_FAILURE;
+        goto done;
+    }
+    /* Stage 1, coarse: cheap Jacobians, central differences above the
+     * integrator's noise. */
+    shoot_options o;
+    shoot_default_options(&o);
+    o.log = a->verbose ? stderr : NULL;
+    o.tol = fmax(a->tol, 1e-6);
+    o.max_iter = a->max_iter;
+    o.fd_step = o.fd_time = 1e-5;
+    o.final_jacobian = 0;
+    if (a->verbose)
+        fprintf(stderr, "horse orbit: stage 1, accuracy %g\n", a->coarse_accuracy);
+    if (shoot_solve(&p, &o, J, x, &period, res)) {
+        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
+        fprintf(stderr, "horse orbit: %s: no periodic orbit at accuracy %g: %s\n", a->gait,
+                a->coarse_accuracy, res->message);
+        goto done;
+    }
+    sol->coarse_steps = res->iterations;
+    if (a->verbose)
+        fprintf(stderr, "horse orbit: stage 1 multipliers (Jacobian at accuracy %g, step 1e-5, "
+                        "not at the final orbit): max_modulus %.6f, leading %+.6f %+.6fi\n",
+                a->coarse_accuracy, res->max_modulus, res->re[res->trivial == 0 ? 1 : 0],
+                res->im[res->trivial == 0 ? 1 : 0]);
+    /* Stage 2, fine: chord steps on the coarse Jacobian, then the
+     * multipliers from a Jacobian at the converged orbit. */
+    c->sim = sim_fine;
+    o.tol = a->tol;
+    o.fd_step = o.fd_time = a->fd_step;
+    o.central = 1;
+    o.stall_ratio = 0.5;
+    o.final_jacobian = 1;
+    if (a->verbose)
+        fprintf(stderr, "horse orbit: stage 2, accuracy %g\n", a->accuracy);
+    if (shoot_solve(&p, &o, J, x, &period, res)) {
+        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
+        fprintf(stderr, "horse orbit: %s: no periodic orbit to %g at accuracy %g: %s\n", a->gait,
+                a->tol, a->accuracy, res->message);
+        goto done;
+    }
+    /* Mean speed: the back pin's travel over one period. */
+    horse_state s0, e;
+    horse_result hr;
+    unpack(&c->tmpl[0], x, &s0);
+    sol->speed = NAN;
+    if (horse_sim_advance(sim_fine, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &hr) ==
+        HORSE_COMPLETED)
+        sol->speed = e.q[HQ_X] / period;
+    rc = HORSE_EXIT_OK;
+done:
+    c->sim = NULL;
+    shoot_jacobian_free(J);
+    horse_sim_destroy(sim_fast);
+    horse_sim_destroy(sim_coarse);
+    horse_sim_destroy(sim_fine);
+    return rc;
+}
+
+/* A gait's checks (gait file or cli_load_config's rules) before shooting. */
+static int autonomous_gallop(const char *gait, const horse_config *cfg)
+{
+    if (cfg->sim.drive != DRIVE_GALLOP) {
+        fprintf(stderr, "horse orbit: %s: sim.drive must be gallop\n", gait);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    if (cfg->ground.change_time >= 0) {
+        fprintf(stderr, "horse orbit: %s: ground.change_time is set, so the run is not "
+                        "autonomous and has no periodic orbit\n", gait);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    return HORSE_EXIT_OK;
+}
+
+int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy,
+                      double *max_modulus)
+{
+    static orbit_solution sol;
+    orbit_args a;
+    default_args(&a);
+    a.gait = gait;
+    a.accuracy = accuracy;
+    a.coarse_accuracy = fmax(accuracy, 1e-8);
+    int rc = autonomous_gallop(gait, cfg);
+    if (rc == HORSE_EXIT_OK)
+        rc = solve(&a, cfg, &sol);
+    *max_modulus = rc == HORSE_EXIT_OK ? sol.res.max_modulus : NAN;
+    return rc;
+}
+
 int cmd_orbit(int argc, char **argv)
 {
     orbit_args a;
@@ -733,121 +879,35 @@ int cmd_orbit(int argc, char **argv)
     rc = cli_load_config("orbit", a.gait, a.sets, a.n_sets, 0, &cfg);
     if (rc)
         return rc;
-    if (cfg.sim.drive != DRIVE_GALLOP) {
-        fprintf(stderr, "horse orbit: %s: sim.drive must be gallop\n", a.gait);
-        return HORSE_EXIT_BAD_INPUT;
-    }
-    if (cfg.ground.change_time >= 0) {
-        fprintf(stderr, "horse orbit: %s: ground.change_time is set, so the run is not "
-                        "autonomous and has no periodic orbit\n", a.gait);
-        return HORSE_EXIT_BAD_INPUT;
-    }
+    rc = autonomous_gallop(a.gait, &cfg);
+    if (rc)
+        return rc;
     interrupt_install();
 
-    /* Three simulators: the gait's own accuracy for the transient, and the
-     * two shooting stages. Error-controlled Merson; events located to 1 % of
-     * the accuracy in time, so their timing error stays below the tolerance. */
-    horse_config fine = cfg, coarse = cfg;
-    fine.sim.integrator = coarse.sim.integrator = INTEGRATOR_RK_MERSON;
-    fine.sim.accuracy = a.accuracy;
-    fine.sim.event_window = a.accuracy * 1e-2;
-    coarse.sim.accuracy = a.coarse_accuracy;
-    coarse.sim.event_window = a.coarse_accuracy * 1e-2;
-    char err[512];
-    horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
-    if (!sim_fine) {
-        fprintf(stderr, "horse orbit: %s: %s\n", a.gait, err);
-        return HORSE_EXIT_BAD_INPUT;
-    }
     if (a.follow) {
-        rc = follow(&a, sim_fine);
-        horse_sim_destroy(sim_fine);
+        horse_config fine = cfg;
+        fine.sim.integrator = INTEGRATOR_RK_MERSON;
+        fine.sim.accuracy = a.accuracy;
+        fine.sim.event_window = a.accuracy * 1e-2;
+        char err[512];
+        horse_sim *sim = horse_sim_create(&fine, err, sizeof err);
+        if (!sim) {
+            fprintf(stderr, "horse orbit: %s: %s\n", a.gait, err);
+            return HORSE_EXIT_BAD_INPUT;
+        }
+        rc = follow(&a, sim);
+        horse_sim_destroy(sim);
         return rc;
     }
-    horse_sim *sim_coarse = horse_sim_create(&coarse, err, sizeof err);
-    horse_sim *sim_fast = horse_sim_create(&cfg, err, sizeof err);
-    static orbit_ctx c;
-    static double x[MAX_CUTS * SHOOT_MAX_DIM];
-    shoot_jacobian *J = NULL;
-    static shoot_result res;
-    double period = 0, delta = 0;
-    if (!sim_coarse || !sim_fast) {
-        fprintf(stderr, "horse orbit: %s: %s\n", a.gait, err);
-        rc = HORSE_EXIT_BAD_INPUT;
-        goto done;
-    }
-    memset(&c, 0, sizeof c);
-    c.m = a.segments;
-    c.sim = sim_coarse;
-    rc = reference(&a, sim_fast, &c, x, &period, &delta);
+    static orbit_solution sol;
+    rc = solve(&a, &cfg, &sol);
     if (rc != HORSE_EXIT_OK)
-        goto done;
-
-    shoot_problem p = {c.m, c.dim, c.cut, flow, phase, &c};
-    J = shoot_jacobian_new(&p);
-    if (!J) {
-        fprintf(stderr, "horse orbit: out of memory\n");
-        rc = HORSE_EXIT_FAILURE;
-        goto done;
-    }
-    /* Stage 1, coarse: cheap Jacobians, central differences above the
-     * integrator's noise. */
-    shoot_options o;
-    shoot_default_options(&o);
-    o.log = a.verbose ? stderr : NULL;
-    o.tol = fmax(a.tol, 1e-6);
-    o.max_iter = a.max_iter;
-    o.fd_step = o.fd_time = 1e-5;
-    o.final_jacobian = 0;
-    if (a.verbose)
-        fprintf(stderr, "horse orbit: stage 1, accuracy %g\n", a.coarse_accuracy);
-    if (shoot_solve(&p, &o, J, x, &period, &res)) {
-        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
-        fprintf(stderr, "horse orbit: %s: no periodic orbit at accuracy %g: %s\n", a.gait,
-                a.coarse_accuracy, res.message);
-        goto done;
-    }
-    int coarse_steps = res.iterations;
-    if (a.verbose)
-        fprintf(stderr, "horse orbit: stage 1 multipliers (Jacobian at accuracy %g, step 1e-5, "
-                        "not at the final orbit): max_modulus %.6f, leading %+.6f %+.6fi\n",
-                a.coarse_accuracy, res.max_modulus, res.re[res.trivial == 0 ? 1 : 0],
-                res.im[res.trivial == 0 ? 1 : 0]);
-    /* Stage 2, fine: chord steps on the coarse Jacobian, then the
-     * multipliers from a Jacobian at the converged orbit. */
-    c.sim = sim_fine;
-    o.tol = a.tol;
-    o.fd_step = o.fd_time = a.fd_step;
-    o.central = 1;
-    o.stall_ratio = 0.5;
-    o.final_jacobian = 1;
-    if (a.verbose)
-        fprintf(stderr, "horse orbit: stage 2, accuracy %g\n", a.accuracy);
-    if (shoot_solve(&p, &o, J, x, &period, &res)) {
-        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
-        fprintf(stderr, "horse orbit: %s: no periodic orbit to %g at accuracy %g: %s\n", a.gait,
-                a.tol, a.accuracy, res.message);
-        goto done;
-    }
-    /* Mean speed: the back pin's travel over one period. */
-    horse_state s0, e;
-    horse_result hr;
-    unpack(&c.tmpl[0], x, &s0);
-    double speed = NAN;
-    if (horse_sim_advance(sim_fine, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &hr) ==
-        HORSE_COMPLETED)
-        speed = e.q[HQ_X] / period;
+        return rc;
     if (a.write_start) {
-        rc = write_start(&a, &cfg, &c, x, &res, argc, argv);
+        rc = write_start(&a, &cfg, &sol.c, sol.x, &sol.res, argc, argv);
         if (rc != HORSE_EXIT_OK)
-            goto done;
+            return rc;
     }
-    print_result(&a, &c, &res, delta, coarse_steps, speed);
-    rc = res.max_modulus < 1.0 ? HORSE_EXIT_OK : HORSE_EXIT_UNSTABLE;
-done:
-    shoot_jacobian_free(J);
-    horse_sim_destroy(sim_fast);
-    horse_sim_destroy(sim_coarse);
-    horse_sim_destroy(sim_fine);
-    return rc;
+    print_result(&a, &sol.c, &sol.res, sol.delta, sol.coarse_steps, sol.speed);
+    return sol.res.max_modulus < 1.0 ? HORSE_EXIT_OK : HORSE_EXIT_UNSTABLE;
 }

@@ -40,6 +40,7 @@
 #include "csv_read.h"
 #include "gait_metrics.h"
 #include "interrupt.h"
+#include "orbit.h"
 #include "out_file.h"
 
 #define TRANSIENT 5.0           /* s, as horse check */
@@ -68,20 +69,24 @@ void usage_regress(FILE *f)
             "  stride_frequency_hz, mean_speed_m_per_s, contact_time_s (a foot's time in\n"
             "  the ground a cycle, mean over limbs and cycles), apex_height_m (mean\n"
             "  highest centre of mass a cycle), energy_residual (max |energy_balance| over\n"
-            "  the run / net actuator work at its end).\n"
+            "  the run / net actuator work at its end), floquet_max_abs (the largest\n"
+            "  non-trivial Floquet multiplier modulus of the limit cycle, horse orbit).\n"
             "tol_Q = %g max(|Q(A) - Q(A/10)|, S) (at a fixed step h: Q(h/2)), at least\n"
             "%g |Q|, with S the largest change of Q over %d runs whose initial vertical\n"
             "velocity is moved by a roundoff-size k x %g m/s: how far two builds that\n"
             "differ in roundoff can disagree (regress.c derives it). It runs each gait\n"
-            "%d times.\n"
+            "%d times; floquet_max_abs has E = |Q(%g) - Q(%g)| at those orbit accuracies\n"
+            "and no S (the cycle does not depend on the start).\n"
             "\n"
             "Without --write: for every row of RESULTS.csv, reruns DIR/STEM.ini (DIR\n"
             "default %s) and compares each quantity with the file's; a column\n"
             "this binary does not compute (a later quantity) is named and skipped, and a\n"
-            "quantity the file lacks is skipped, except the five above.\n"
+            "quantity the file lacks is skipped, except the first five.\n"
             "\n"
             "  --write FILE        compute and write FILE (temporary file, renamed)\n"
             "  --gait-dir DIR      where the gait files of RESULTS.csv are\n"
+            "  --no-orbit          do not check floquet_max_abs (test_orbit checks it from\n"
+            "                      its own orbit run)\n"
             "  --verbose           print every comparison, not only failures\n"
             "  -h, --help          this text\n"
             "\n"
@@ -91,12 +96,11 @@ void usage_regress(FILE *f)
             "settings that differ from the file's: regenerate it with make reference),\n"
             "130 interrupted.\n",
             CYCLES, TRANSIENT, SAFETY, FLOOR_REL, PERTURBATIONS, PERTURB_VZ, 2 + PERTURBATIONS,
-            DEFAULT_GAIT_DIR, CYCLES);
+            ORBIT_ACCURACY, 10 * ORBIT_ACCURACY, DEFAULT_GAIT_DIR, CYCLES);
 }
 
-/* The quantities. To add one (e.g. the largest Floquet multiplier from
- * horse orbit): a row here with required = 0 (files written before it lack
- * its column) and its value in value(). */
+/* The quantities. To add one: a row here with required = 0 (files written
+ * before it lack its column) and its value in value(). */
 typedef struct quantity {
     const char *column;
     int required;               /* a results file must have the column */
@@ -108,17 +112,28 @@ static const quantity quantities[] = {
     { "contact_time_s", 1 },
     { "apex_height_m", 1 },
     { "energy_residual", 1 },
+    { "floquet_max_abs", 0 },
 };
 #define N_Q ((int)(sizeof quantities / sizeof quantities[0]))
+/* The last quantity comes from the limit cycle (horse orbit), not the run. */
+#define Q_FLOQUET (N_Q - 1)
 
-static double value(const gait_metrics *m, int q)
+/* A gait's quantities: the run's metrics, and the limit cycle's largest
+ * non-trivial Floquet multiplier modulus (NAN when not computed). */
+typedef struct measured {
+    gait_metrics m;
+    double floquet;
+} measured;
+
+static double value(const measured *v, int q)
 {
     switch (q) {
-    case 0: return m->stride_frequency;
-    case 1: return m->mean_speed;
-    case 2: return m->contact_time;
-    case 3: return m->apex_height;
-    case 4: return m->energy_residual;
+    case 0: return v->m.stride_frequency;
+    case 1: return v->m.mean_speed;
+    case 2: return v->m.contact_time;
+    case 3: return v->m.apex_height;
+    case 4: return v->m.energy_residual;
+    case Q_FLOQUET: return v->floquet;
     default: return NAN;
     }
 }
@@ -132,6 +147,7 @@ typedef struct regress_args {
     const char *gait_dir;
     const char *gaits[MAX_GAITS];
     int n_gaits;
+    int no_orbit;               /* skip floquet_max_abs (test_orbit checks it) */
     int verbose, help;
 } regress_args;
 
@@ -158,6 +174,8 @@ static int parse_args(int argc, char **argv, regress_args *a)
             a->help = 1;
         } else if (strcmp(arg, "--verbose") == 0) {
             a->verbose = 1;
+        } else if (strcmp(arg, "--no-orbit") == 0) {
+            a->no_orbit = 1;
         } else if (cli_option_value(argc, argv, &i, "--write", &v, &missing)) {
             if (missing || !v[0])
                 return bad_usage("%s needs a file name", arg);
@@ -198,10 +216,13 @@ static void tighter(const horse_config *c, horse_config *t)
         t->sim.accuracy = 0.1 * c->sim.accuracy;
 }
 
-/* Runs one gait; 0, or an exit status with the message printed. */
-static int run(const char *gait, const horse_config *c, gait_metrics *m)
+/* Runs one gait, and with ORBIT_ACC > 0 finds its limit cycle at that
+ * accuracy; 0, or an exit status with the message printed. */
+static int run(const char *gait, const horse_config *c, double orbit_acc, measured *v)
 {
     char err[1024];
+    gait_metrics *m = &v->m;
+    v->floquet = NAN;
     int rc = gait_metrics_run(c, TRANSIENT, CYCLES, NULL, 0, m, err, sizeof err);
     if (rc >= 128) {
         fprintf(stderr, "horse regress: interrupted (%s)\n",
@@ -217,6 +238,17 @@ static int run(const char *gait, const horse_config *c, gait_metrics *m)
                 gait, m->result.status == HORSE_FELL ? "fell" : "stopped", m->result.t_end,
                 m->cycles, CYCLES, m->result.reason[0] ? ": " : "", m->result.reason);
         return HORSE_EXIT_FAILURE;
+    }
+    if (orbit_acc > 0) {
+        /* A gait whose orbit is not found keeps its other quantities: its
+         * floquet_max_abs stays NAN (an empty cell when written, a failed
+         * comparison when checked). */
+        rc = orbit_max_modulus(gait, c, orbit_acc, &v->floquet);
+        if (rc >= 128)
+            return rc;
+        if (rc != 0)
+            fprintf(stderr, "horse regress: %s: no limit cycle at orbit accuracy %g (horse orbit, "
+                            "above): floquet_max_abs not computed\n", gait, orbit_acc);
     }
     return 0;
 }
@@ -258,18 +290,21 @@ static int write_results(int argc, char **argv, const regress_args *a)
     fputc('\n', o.f);
 
     for (int g = 0; g < a->n_gaits; g++) {
-        gait_metrics m, mt, mp;
+        measured m, mt, mp;
         horse_config t;
         tighter(&cfg[g], &t);
-        int rc = run(a->gaits[g], &cfg[g], &m);
+        /* The limit cycle does not depend on the start, so the Floquet
+         * modulus has no scatter term: its E is the change from the orbit's
+         * accuracy to ten times that. */
+        int rc = run(a->gaits[g], &cfg[g], ORBIT_ACCURACY, &m);
         if (rc == 0)
-            rc = run(a->gaits[g], &t, &mt);
+            rc = run(a->gaits[g], &t, isfinite(m.floquet) ? 10 * ORBIT_ACCURACY : 0, &mt);
         double scatter[N_Q] = { 0 };
         for (int k = 1; rc == 0 && k <= PERTURBATIONS; k++) {
             horse_config p = cfg[g];
             p.start.vz += k * PERTURB_VZ;
-            rc = run(a->gaits[g], &p, &mp);
-            for (int q = 0; rc == 0 && q < N_Q; q++)
+            rc = run(a->gaits[g], &p, 0, &mp);
+            for (int q = 0; rc == 0 && q < Q_FLOQUET; q++)
                 scatter[q] = fmax(scatter[q], fabs(value(&mp, q) - value(&m, q)));
         }
         if (rc != 0) {
@@ -285,6 +320,11 @@ static int write_results(int argc, char **argv, const regress_args *a)
         for (int q = 0; q < N_Q; q++) {
             double v = value(&m, q), e = fabs(v - value(&mt, q));
             double tol = tolerance(v, e, scatter[q]);
+            if (!isfinite(v) || !isfinite(e) || !isfinite(tol)) {
+                fputs(",,", o.f);       /* not computed: the check skips it */
+                printf("  %-20s not computed\n", quantities[q].column);
+                continue;
+            }
             fprintf(o.f, ",%.17g,%.3e", v, tol);
             printf("  %-20s %.12g  E %.2e  S %.2e  tol %.2e (%.1e relative)\n",
                    quantities[q].column, v, e, scatter[q], tol, tol / fabs(v));
@@ -386,13 +426,17 @@ static int check_results(const regress_args *a)
     for (int c = 0; c < t.n_cols; c++)
         if (!known_column(t.names[c]) && strncmp(t.names[c], "tol_", 4) != 0)
             printf("note: column '%s' is not computed by this binary; not checked\n", t.names[c]);
+    if (a->no_orbit && csv_column(&t, quantities[Q_FLOQUET].column) >= 0)
+        printf("note: column '%s' not checked (--no-orbit)\n", quantities[Q_FLOQUET].column);
 
     interrupt_install();
     int failed = 0, compared = 0;
     for (int r = 0; r < t.n_rows; r++) {
         const char *stem = csv_text(&t, r, "gait");
-        gait_metrics m;
-        int run_rc = run(stem, &cfg[r], &m);
+        measured m;
+        int want_orbit = !a->no_orbit && csv_column(&t, quantities[Q_FLOQUET].column) >= 0 &&
+                         csv_text(&t, r, quantities[Q_FLOQUET].column)[0];
+        int run_rc = run(stem, &cfg[r], want_orbit ? ORBIT_ACCURACY : 0, &m);
         if (run_rc >= 128) {
             csv_free(&t);
             return run_rc;
@@ -408,6 +452,8 @@ static int check_results(const regress_args *a)
             snprintf(tol_col, sizeof tol_col, "tol_%s", col);
             if (csv_column(&t, col) < 0 || !csv_text(&t, r, col)[0])
                 continue;               /* an optional quantity this row lacks */
+            if (q == Q_FLOQUET && !want_orbit)
+                continue;               /* --no-orbit */
             double want = csv_number(&t, r, col), tol = csv_number(&t, r, tol_col);
             double got = value(&m, q), diff = fabs(got - want);
             int ok = isfinite(want) && isfinite(tol) && diff <= tol;

@@ -45,6 +45,15 @@ mkdir -p "$B"
     echo "\\newcommand{\\DisturbGaitName}{$DISTURB_GAIT}"
     echo "\\newcommand{\\MissingSpeeds}{${MISSING_SPEEDS:-none}}"
     echo "\\newcommand{\\GaitNote}{${GAIT_NOTE:-}}"
+    # The largest Floquet multiplier modulus of each gait (tests/reference/results.csv,
+    # make reference; horse orbit), "--" where no period-1 orbit was found.
+    ref=tests/reference/results.csv
+    fl="--"
+    [ -f "$ref" ] && fl=$(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { v = ("floquet_max_abs" in c) ? $(c["floquet_max_abs"]) : ""
+          s = s (s ? ", " : "") $1 " " (v == "" ? "--" : sprintf("%.3f", v)) }
+        END { gsub(/_/, "\\_", s); print s }' "$ref")
+    echo "\\newcommand{\\FloquetList}{$fl}"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"

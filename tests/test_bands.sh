@@ -68,6 +68,9 @@ set -u
 # cause. Keep in step with the list of differences in paper/reproduction.tex.
 declare -A KNOWN=(
     [gait_table]="the search found no gait at 6.8 m/s and above that passes horse check: the best candidates at 6.8 and 7.2 m/s (experiments/gaits/unstable/) gallop but grow a period-2 oscillation in which hind1 lands before its retraction on alternate strides"
+    [onset_hind1]="hind1 starts retracting at 88-94 % of the aerial time at 5.2-6.4 m/s, later than the horse's 80 %, and at 5.0 m/s at 97 %, just outside the band: there the gait, whose search also settled the fixed parameters, retracts hind1 only about 5 ms before it lands (the search rewards margins up to 20 ms)"
+    [onset_hind2]="hind2 starts retracting when hind1 passes the perpendicular to the rump (the paper's trigger), which comes at about 40 % of the time between the hind footfalls, not the horse's 60 %: our hind1 reaches the perpendicular early in its stance"
+    [onset_fore1]="fore1 starts 37 ms after hind1 (the paper's delay) and hind1 starts only 10-20 ms before it lands, so fore1 starts about 20 ms after hind1's footfall, 20-40 % into the hind1-fore1 interval; the paper's own delays give the same unless hind1 retracts more than 60 ms before it lands"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at most speeds: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 

@@ -3,7 +3,8 @@
 # passes `horse check` (20 clean cycles, no trend: the paper's footnote 5),
 # gallops in the transverse order, has the hind target velocity above its
 # speed and the fore target below it (section 4.3), reaches its speed within
-# 2 %, and keeps galloping for 60 s. One `check` run and one 60 s run a gait.
+# 2 %, and keeps galloping for 60 s, stably and cleanly to the end. One `check`
+# run and one 60 s `check` run a gait.
 # Usage: test_gaits.sh HORSE_BINARY GAIT_DIR SPEED...  (the speeds of the table,
 # m/s, as in the file names; CMakeLists.txt lists them)
 set -u
@@ -55,9 +56,17 @@ for b in bad:
 sys.exit(1 if bad else 0)
 EOF
     [ $? -eq 0 ] && pass
-    "$horse" simulate "$gait" --time 60 --quiet
+    # 60 s, and still a stable, clean gallop at the end: the 45 cycles after 40 s.
+    # The paper's 20 cycles after 5 s do not show where a slowly converging gait
+    # ends up (a 5.2 m/s candidate passed them and then settled, after 16 s, into a
+    # period-2 gallop with every other stride unclean).
+    "$horse" check "$gait" --transient 40 --cycles 45 > "$tmp/long.txt"
     status=$?
-    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: did not gallop 60 s (simulate exit $status)"; fi
+    if [ "$status" -eq 0 ]; then
+        pass
+    else
+        fail "$u m/s: not a stable clean gallop over 40-60 s (horse check --transient 40 --cycles 45, exit $status): $(grep -E '^(clean_cycles|verdict|run):' "$tmp/long.txt" | tr -s ' ' | tr '\n' ' ')"
+    fi
 done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

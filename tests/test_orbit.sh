@@ -8,8 +8,17 @@
 #     than 1e-6 (max-norm; m, rad, m/s, rad/s, s), at the orbit's accuracy.
 #     For scale, the same gait from its usual airborne start drifts by 1e-3 to
 #     1e-1 per cycle after 20 s.
-# Usage: test_orbit.sh HORSE_BINARY GAIT_DIR SPEED...  (as test_gaits.sh)
+# (d) with --reference RESULTS.csv (tests/reference/results.csv, make reference):
+#     max_modulus equals the file's floquet_max_abs within its tol_floquet_max_abs,
+#     the numerical regression check of the multipliers (horse regress leaves it
+#     to this test, which has the orbit at hand: --no-orbit).
+# Usage: test_orbit.sh [--reference RESULTS.csv] HORSE_BINARY GAIT_DIR SPEED...
 set -u
+reference=""
+if [ "${1:-}" = --reference ]; then
+    reference=$2
+    shift 2
+fi
 horse=$1
 dir=$2
 shift 2
@@ -35,11 +44,22 @@ for u in "${speeds[@]}"; do
     "$horse" orbit "$gait" --json --write-start "$start" > "$tmp/orbit.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit exit $status"; continue; fi
-    python3 - "$tmp/orbit.json" "$u" <<'EOF' && pass || failed=$((failed + 1))
-import json, math, sys
+    python3 - "$tmp/orbit.json" "$u" "$reference" <<'EOF' && pass || failed=$((failed + 1))
+import csv, json, math, sys
 o = json.load(open(sys.argv[1]))
 u = sys.argv[2]
 bad = []
+if sys.argv[3]:
+    rows = [r for r in csv.DictReader(l for l in open(sys.argv[3]) if not l.startswith("#"))
+            if r["gait"] == "gallop-" + u]
+    if not rows or not rows[0].get("floquet_max_abs"):
+        bad.append("%s has no floquet_max_abs for gallop-%s (make reference)" % (sys.argv[3], u))
+    else:
+        want, tol = float(rows[0]["floquet_max_abs"]), float(rows[0]["tol_floquet_max_abs"])
+        if not abs(o["max_modulus"] - want) <= tol:
+            bad.append("floquet_max_abs moved from %.9g (%s) to %.9g: |difference| %.3e > "
+                       "tolerance %.3e" % (want, sys.argv[3], o["max_modulus"],
+                                           abs(o["max_modulus"] - want), tol))
 if not o["converged"] or not o["residual"] < o["tolerance"] or o["tolerance"] > 1e-8:
     bad.append("residual %g, tolerance %g" % (o["residual"], o["tolerance"]))
 m = o["multipliers"]
@@ -47,7 +67,7 @@ t = o["trivial_index"]
 if abs(m[t][0] - 1) > 1e-3 or abs(m[t][1]) > 1e-3 or o["trivial_alignment"] < 0.99:
     bad.append("trivial multiplier %s, alignment %g" % (m[t], o["trivial_alignment"]))
 worst = max(math.hypot(*z) for j, z in enumerate(m) if j != t)
-if not worst < 1 or abs(worst - o["max_modulus"]) > 1e-12:
+if not worst < 1 or abs(worst - o["max_modulus"]) > 1e-8:   # JSON has 9 digits
     bad.append("largest non-trivial modulus %g (max_modulus %g)" % (worst, o["max_modulus"]))
 if len(m) != o["dimension"]:
     bad.append("%d multipliers for dimension %d" % (len(m), o["dimension"]))

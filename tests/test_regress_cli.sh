@@ -51,17 +51,17 @@ else
     # an extra column of a later quantity.
     awk -F, -v OFS=, '
         /^#/ { print; next }
-        !h { for (i = 1; i <= NF; i++) col[$i] = i; print $0, "floquet_max_abs", "tol_floquet_max_abs"; h = 1; next }
+        !h { for (i = 1; i <= NF; i++) col[$i] = i; print $0, "later_quantity", "tol_later_quantity"; h = 1; next }
         !done { $col["stride_frequency_hz"] += 100 * $col["tol_stride_frequency_hz"]; print $0, "0.5", "0.01"; done = 1 }
     ' "$results" >"$tmp/moved.csv"
     gait=$(awk -F, '!/^#/ && n++ == 1 { print $1 }' "$results")
-    expect 1 "FAILED: $gait: stride_frequency_hz moved from" "$horse" regress "$tmp/moved.csv" --gait-dir "$gaits"
-    grep -q "column 'floquet_max_abs' is not computed by this binary" "$tmp/out" && pass ||
+    expect 1 "FAILED: $gait: stride_frequency_hz moved from" "$horse" regress "$tmp/moved.csv" --gait-dir "$gaits" --no-orbit
+    grep -q "column 'later_quantity' is not computed by this binary" "$tmp/out" && pass ||
         fail "the unknown column was not named"
     grep -q "1 failed" "$tmp/out" && pass || fail "not exactly one quantity failed"
     # Settings that differ from the file's.
     sed 's/^\('"$gait"'\),merson,[^,]*,/\1,merson,1e-05,/' "$tmp/moved.csv" >"$tmp/acc.csv"
-    expect 2 "regenerate the file" "$horse" regress "$tmp/acc.csv" --gait-dir "$gaits"
+    expect 2 "regenerate the file" "$horse" regress "$tmp/acc.csv" --gait-dir "$gaits" --no-orbit
     # A gait the directory does not have.
     expect 2 "cannot open" "$horse" regress "$results" --gait-dir "$tmp"
 fi
