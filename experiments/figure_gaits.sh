@@ -39,7 +39,7 @@ _paper_gait() {
 }
 GAIT_NOTE=""
 [ -z "$MISSING_SPEEDS" ] ||
-    GAIT_NOTE="the gait table has no gait at ${MISSING_SPEEDS// /, } m/s."
+    GAIT_NOTE="The gait table has no gait at ${MISSING_SPEEDS// /, } m/s."
 if [ -z "${FIG_GAIT:-}" ]; then
     FIG_GAIT=$(_paper_gait)
     [ "$FIG_GAIT" = gallop-6.8 ] ||

@@ -43,7 +43,8 @@ mkdir -p "$B"
     echo "% written by paper/build.sh; do not edit"
     echo "\\newcommand{\\FigGait}{$FIG_GAIT}"
     echo "\\newcommand{\\DisturbGaitName}{$DISTURB_GAIT}"
-    echo "\\newcommand{\\MissingSpeeds}{${MISSING_SPEEDS:-none}}"
+    ms=${MISSING_SPEEDS:-none}
+    echo "\\newcommand{\\MissingSpeeds}{${ms// /, }}"
     echo "\\newcommand{\\GaitNote}{${GAIT_NOTE:-}}"
     # The largest Floquet multiplier modulus of each gait (tests/reference/results.csv,
     # make reference; horse orbit), "--" where no period-1 orbit was found.
