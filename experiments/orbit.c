@@ -858,6 +858,9 @@ int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy
     a.gait = gait;
     a.accuracy = accuracy;
     a.coarse_accuracy = fmax(accuracy, 1e-8);
+    /* The residual reaches about 20 times the accuracy (docs/orbit.md): at
+     * 1e-9 the default 1e-8 is out of reach. */
+    a.tol = fmax(a.tol, 100 * accuracy);
     int rc = autonomous_gallop(gait, cfg);
     if (rc == HORSE_EXIT_OK)
         rc = solve(&a, cfg, &sol);
