@@ -42,9 +42,11 @@ void usage_bench(FILE *f)
             "               fixed 0.4 ms step (R runs each, as horse check runs a gait) and\n"
             "               give the gait metrics of both beside a Merson 1e-9 reference:\n"
             "               adaptive_vs_fixed_speedup = wall(fixed) / wall(default)\n"
-            "  --search     also time a one-generation horse search (4 candidates a core, 3 s\n"
+            "  --search     also time a one-generation horse search (8 candidates a core, 3 s\n"
             "               each) on one thread and on every core (median of 3):\n"
-            "               search_parallel_speedup = wall(1 thread) / wall(all cores)\n"
+            "               search_parallel_speedup = wall(1 thread) / wall(all cores), the\n"
+            "               wall time the search reports for its evaluations (without its\n"
+            "               start and the final stability run, which are serial)\n"
             "  --all        --numerics and --search\n"
             "  --figures    also time experiments/figures.sh --force (every figure redone\n"
             "               into figures/out/ from this binary; run from the source tree)\n");
@@ -147,7 +149,7 @@ typedef struct bench_extra {
 
 #define BENCH_FIXED_STEP 0.4e-3     /* s, the paper's step */
 #define BENCH_REFERENCE 1e-9        /* Merson accuracy of the converged reference */
-#define BENCH_SEARCH_POP_PER_CORE 4 /* candidates a thread in the search timing */
+#define BENCH_SEARCH_POP_PER_CORE 8 /* candidates a thread in the search timing */
 #define BENCH_SEARCH_EVAL_TIME "3"  /* s simulated per candidate */
 
 static void bench_extra_init(bench_extra *x)
@@ -188,13 +190,15 @@ static int bench_metrics_runs(const horse_config *cfg, int runs, gait_metrics *m
     return 0;
 }
 
-/* Runs argv (argv[0] a path), output to /dev/null; its wall time in *wall.
- * 0 if it exited with status 0. */
-static int bench_spawn(char *const argv[], double *wall)
+/* Runs argv (argv[0] a path), its standard output to OUT (NULL: /dev/null),
+ * its errors to /dev/null; its wall time in *wall. 0 if it exited with
+ * status 0. */
+static int bench_spawn(char *const argv[], const char *out, double *wall)
 {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, out ? out : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
     posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
     pid_t pid;
     double t0 = now();
@@ -209,7 +213,9 @@ static int bench_spawn(char *const argv[], double *wall)
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
 }
 
-/* Median wall time of a small search with n threads. */
+/* Median wall time of the genetic algorithm of a small search with n threads:
+ * the time horse search reports for its evaluations, without its start-up
+ * and the stability run of its best candidate, which are serial. */
 static int bench_search(const char *self, const char *gait, double speed, int population,
                         int threads, int runs, const char *dir, double *wall)
 {
@@ -220,16 +226,29 @@ static int bench_search(const char *self, const char *gait, double speed, int po
     snprintf(thr, sizeof thr, "%d", threads);
     char *argv[] = { (char *)self, "search", "--speed", sp, "--base", (char *)gait,
                      "--out", out, "--population", pop, "--generations", "1",
-                     "--eval-time", BENCH_SEARCH_EVAL_TIME, "--threads", thr, "--quiet", NULL };
+                     "--eval-time", BENCH_SEARCH_EVAL_TIME, "--threads", thr, NULL };
     double w[64];
     for (int k = 0; k < runs; k++) {
-        char ckpt[4300];
+        char ckpt[4300], log[4300], line[8192];
         snprintf(ckpt, sizeof ckpt, "%s.ckpt", out);
+        snprintf(log, sizeof log, "%s.out", out);
         remove(out);
         remove(ckpt);
-        int rc = bench_spawn(argv, &w[k]);
+        double process;
+        int rc = bench_spawn(argv, log, &process);
+        /* The summary line: "... N evaluations in W s (R eval/s, threads T) -> ..." */
+        const char *at = NULL;
+        FILE *f = rc == 0 ? fopen(log, "r") : NULL;
+        while (f && fgets(line, sizeof line, f))
+            if ((at = strstr(line, " evaluations in ")) != NULL)
+                break;
+        if (!at || sscanf(at, " evaluations in %lf s", &w[k]) != 1)
+            rc = -1;
+        if (f)
+            fclose(f);
         remove(out);
         remove(ckpt);
+        remove(log);
         if (rc != 0) {
             fprintf(stderr, "horse bench: the timed search (%s search ... --threads %d) failed\n",
                     self, threads);
@@ -289,7 +308,7 @@ static int bench_extra_measure(const char *gait, const horse_config *c, int runs
         if (x->figures) {
             /* The whole pipeline, every job redone, from this binary. */
             char *argv[] = { "/bin/bash", "experiments/figures.sh", "--force", NULL };
-            if (setenv("HORSE", self, 1) != 0 || bench_spawn(argv, &x->figures_wall) != 0) {
+            if (setenv("HORSE", self, 1) != 0 || bench_spawn(argv, NULL, &x->figures_wall) != 0) {
                 fprintf(stderr, "horse bench: HORSE=%s bash experiments/figures.sh --force "
                                 "failed (run it to see why)\n", self);
                 return 1;
@@ -323,7 +342,7 @@ static void bench_extra_print(FILE *f, const bench_extra *x)
         fprintf(f, "%-26s %14.2f\n", "adaptive_vs_fixed_speedup", x->speedup);
     }
     if (x->search)
-        fprintf(f, "%-26s %14.2f   (%d candidates x %s s: %.2f s on 1 core, %.2f s on %d)\n",
+        fprintf(f, "%-26s %14.2f   (%d candidates x %s s: %.2f s of evaluations on 1 core, %.2f s on %d)\n",
                 "search_parallel_speedup", x->search_speedup, x->search_evals,
                 BENCH_SEARCH_EVAL_TIME, x->search_wall_1, x->search_wall_n, x->search_threads);
     if (x->figures)
