@@ -40,14 +40,15 @@ _paper_gait() {
 GAIT_NOTE=""
 [ -z "$MISSING_SPEEDS" ] ||
     GAIT_NOTE="The gait table has no gait at ${MISSING_SPEEDS// /, } m/s."
+_pg=$(_paper_gait)
 if [ -z "${FIG_GAIT:-}" ]; then
-    FIG_GAIT=$(_paper_gait)
+    FIG_GAIT=$_pg
     [ "$FIG_GAIT" = gallop-6.8 ] ||
         GAIT_NOTE="${GAIT_NOTE:+$GAIT_NOTE }Figs. 2-6 use $FIG_GAIT in place of the paper's 6.8 m/s."
 fi
 if [ -z "${DISTURB_GAIT:-}" ]; then
-    DISTURB_GAIT=$(_paper_gait)
+    DISTURB_GAIT=$_pg
     [ "$DISTURB_GAIT" = gallop-6.8 ] ||
         GAIT_NOTE="${GAIT_NOTE:+$GAIT_NOTE }Fig. 7 uses $DISTURB_GAIT in place of the paper's 6.8 m/s."
 fi
-unset _u
+unset _u _pg

@@ -735,19 +735,26 @@ typedef struct orbit_solution {
     int coarse_steps;
 } orbit_solution;
 
+/* The gait at a shooting accuracy: error-controlled Merson, events located
+ * to 1 % of the accuracy in time, so their timing error stays below the
+ * tolerance. */
+static horse_config at_accuracy(const horse_config *cfg, double accuracy)
+{
+    horse_config c = *cfg;
+    c.sim.integrator = INTEGRATOR_RK_MERSON;
+    c.sim.accuracy = accuracy;
+    c.sim.event_window = accuracy * 1e-2;
+    return c;
+}
+
 /* The reference pass and the two shooting stages; an exit status, with the
  * message printed. */
 static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *sol)
 {
     /* Three simulators: the gait's own accuracy for the transient, and the
-     * two shooting stages. Error-controlled Merson; events located to 1 % of
-     * the accuracy in time, so their timing error stays below the tolerance. */
-    horse_config fine = *cfg, coarse = *cfg;
-    fine.sim.integrator = coarse.sim.integrator = INTEGRATOR_RK_MERSON;
-    fine.sim.accuracy = a->accuracy;
-    fine.sim.event_window = a->accuracy * 1e-2;
-    coarse.sim.accuracy = a->coarse_accuracy;
-    coarse.sim.event_window = a->coarse_accuracy * 1e-2;
+     * two shooting stages. */
+    horse_config fine = at_accuracy(cfg, a->accuracy);
+    horse_config coarse = at_accuracy(cfg, a->coarse_accuracy);
     char err[512];
     int rc;
     horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
@@ -888,10 +895,7 @@ int cmd_orbit(int argc, char **argv)
     interrupt_install();
 
     if (a.follow) {
-        horse_config fine = cfg;
-        fine.sim.integrator = INTEGRATOR_RK_MERSON;
-        fine.sim.accuracy = a.accuracy;
-        fine.sim.event_window = a.accuracy * 1e-2;
+        horse_config fine = at_accuracy(&cfg, a.accuracy);
         char err[512];
         horse_sim *sim = horse_sim_create(&fine, err, sizeof err);
         if (!sim) {
