@@ -1,5 +1,7 @@
 /* `horse cut`: the largest ground-stiffness cut a gait survives (the
- * paper's section 2.4.4: 20 % and more at every speed), by bisection. */
+ * paper's section 2.4.4: 20 % and more at every speed), by bisection; with
+ * --disturbance, the largest push, pull or step down instead (issue 5's
+ * robustness maps). */
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
@@ -17,12 +19,26 @@
 #define OUTPUT_INTERVAL 0.002   /* s, as horse check */
 #define MAX_TRIALS 64
 
+/* What is disturbed at the change ([ground] change_time, model/horse.h), and
+ * the magnitude's unit, default largest trial and tolerance. */
+enum kind { KIND_STIFFNESS, KIND_PUSH, KIND_PULL, KIND_STEP, N_KINDS };
+typedef struct kind_info {
+    const char *name, *unit, *what;
+    double max, tolerance, limit;   /* defaults; limit: the largest --max allowed */
+} kind_info;
+static const kind_info kinds[N_KINDS] = {
+    { "stiffness", "fraction", "cut of k_z and k_x", 0.9, 0.02, 0.99 },
+    { "push", "m/s", "forward push (velocity added)", 2.0, 0.05, 10.0 },
+    { "pull", "m/s", "backward push (velocity taken)", 2.0, 0.05, 10.0 },
+    { "step", "m", "step down", 0.3, 0.005, 1.0 },
+};
+
 void usage_cut(FILE *f)
 {
     fprintf(f,
-            "usage: horse cut GAIT.ini... --out FILE.csv [--cut-time S] [--window N]\n"
-            "                 [--max-cycles M] [--tolerance F] [--max-cut F]\n"
-            "                 [--set section.key=value]...\n"
+            "usage: horse cut GAIT.ini... --out FILE.csv [--disturbance KIND]\n"
+            "                 [--cut-time S] [--window N] [--max-cycles M]\n"
+            "                 [--tolerance X] [--max X] [--set section.key=value]...\n"
             "\n"
             "For each gait, the largest cut of the ground stiffness (a fraction of the\n"
             "gait's [ground] k_z, applied to k_z and k_x at the first moment after S with\n"
@@ -33,9 +49,17 @@ void usage_cut(FILE *f)
             "strict (also every cycle of the window clean, as horse check) and the paper's\n"
             "test alone (columns *_paper); a trial serves both. The gait must first pass\n"
             "the criterion without a cut (the baseline). Bisection\n"
-            "between 0 and --max-cut down to --tolerance assumes that a gait surviving a\n"
+            "between 0 and --max down to --tolerance assumes that a gait surviving a\n"
             "cut survives every smaller one. Also tried on their own: the paper's 20 %%\n"
             "and the Fig. 7 cut (964 -> 698 kN/m, 27.6 %%).\n"
+            "\n"
+            "--disturbance KIND makes the same search for another disturbance, at the\n"
+            "same moment, the ground stiffness unchanged (defaults: --max, --tolerance):\n"
+            "  stiffness  the cut above, a fraction (0.9, 0.02)\n"
+            "  push       forward velocity added to the whole horse, m/s (2, 0.05)\n"
+            "  pull       the same backward, m/s (2, 0.05)\n"
+            "  step       the ground falls by this, a step down crossed in the air, m\n"
+            "             (0.3, 0.005)\n"
             "\n"
             "  --out FILE.csv      one row per gait (temporary file, then rename); every\n"
             "                      trial is listed in its comment lines\n"
@@ -43,8 +67,8 @@ void usage_cut(FILE *f)
             "                      transient that horse check skips)\n"
             "  --window N          cycles in the stability test (default 20)\n"
             "  --max-cycles M      latest recovery, cycles after the cut (default 20)\n"
-            "  --tolerance F       bisection stops when the bracket is narrower (default 0.02)\n"
-            "  --max-cut F         largest cut tried (default 0.9)\n"
+            "  --tolerance X       bisection stops when the bracket is narrower\n"
+            "  --max X             largest disturbance tried (cut: at most 0.99)\n"
             "  --set S.K=V         override one key in every gait (repeatable)\n"
             "  -h, --help          this text\n"
             "\n"
@@ -53,6 +77,9 @@ void usage_cut(FILE *f)
             "(fraction; nan without a stable baseline), first_failed_cut, failed_by (fell,\n"
             "unstable or none), survived_20pct, recovery_cycles_20pct, survived_fig7,\n"
             "recovery_cycles_fig7 (-1: not recovered); then trials, paper_cut.\n"
+            "With a push, pull or step: gait, speed_m_s, disturbance, unit, cut_time_s;\n"
+            "then baseline_stable, largest, first_failed, failed_by (and again _paper);\n"
+            "then trials.\n"
             "\n"
             "exit status: 0 done (whatever the gaits survived), 2 bad input, 1 failure,\n"
             "130 interrupted.\n");
@@ -66,7 +93,8 @@ typedef struct cut_args {
     const char *out;
     const char *sets[CLI_MAX_SETS];
     int n_sets;
-    double cut_time, tolerance, max_cut;
+    int kind;                   /* enum kind */
+    double cut_time, tolerance, max;
     int window, max_cycles;
     int help;
 } cut_args;
@@ -84,8 +112,8 @@ static int parse_args(int argc, char **argv, cut_args *a)
 {
     memset(a, 0, sizeof *a);
     a->cut_time = 5.0;
-    a->tolerance = 0.02;
-    a->max_cut = 0.9;
+    a->tolerance = a->max = NAN;    /* the kind's defaults */
+    a->kind = KIND_STIFFNESS;
     a->window = 20;
     a->max_cycles = 20;
     for (int i = 1; i < argc; i++) {
@@ -105,14 +133,21 @@ static int parse_args(int argc, char **argv, cut_args *a)
             if (missing || !cli_number(v, 0, 1e4, &a->cut_time))
                 return bad_usage("--cut-time: '%s' is not a time in [0, 1e4] s",
                                  missing ? "" : v);
+        } else if (cli_option_value(argc, argv, &i, "--disturbance", &v, &missing)) {
+            a->kind = -1;
+            for (int k = 0; k < N_KINDS && !missing; k++)
+                if (strcmp(v, kinds[k].name) == 0)
+                    a->kind = k;
+            if (a->kind < 0)
+                return bad_usage("--disturbance: '%s' is not stiffness, push, pull or step",
+                                 missing ? "" : v);
         } else if (cli_option_value(argc, argv, &i, "--tolerance", &v, &missing)) {
-            if (missing || !cli_number(v, 1e-4, 0.5, &a->tolerance))
-                return bad_usage("--tolerance: '%s' is not a fraction in [1e-4, 0.5]",
+            if (missing || !cli_number(v, 1e-4, 10.0, &a->tolerance))
+                return bad_usage("--tolerance: '%s' is not a number in [1e-4, 10]",
                                  missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--max-cut", &v, &missing)) {
-            if (missing || !cli_number(v, 0.01, 0.99, &a->max_cut))
-                return bad_usage("--max-cut: '%s' is not a fraction in [0.01, 0.99]",
-                                 missing ? "" : v);
+        } else if (cli_option_value(argc, argv, &i, "--max", &v, &missing)) {
+            if (missing || !cli_number(v, 1e-3, 10.0, &a->max))
+                return bad_usage("--max: '%s' is not a number in [1e-3, 10]", missing ? "" : v);
         } else if (cli_option_value(argc, argv, &i, "--window", &v, &missing)) {
             if (missing || !cli_integer(v, 3, 200, &a->window))
                 return bad_usage("--window: '%s' is not a whole number in [3, 200]",
@@ -137,6 +172,18 @@ static int parse_args(int argc, char **argv, cut_args *a)
         return bad_usage("%s", "no gait file given");
     if (!a->out)
         return bad_usage("%s", "--out FILE.csv is required");
+    const kind_info *k = &kinds[a->kind];
+    if (isnan(a->max))
+        a->max = k->max;
+    if (isnan(a->tolerance))
+        a->tolerance = k->tolerance;
+    char what[96];
+    snprintf(what, sizeof what, "%s is at most %g %s", k->name, k->limit, k->unit);
+    if (a->max > k->limit)
+        return bad_usage("--max: a %s", what);
+    snprintf(what, sizeof what, "%g %s", 0.5 * a->max, k->unit);
+    if (a->tolerance > 0.5 * a->max)
+        return bad_usage("--tolerance: at most half of --max (%s)", what);
     return HORSE_EXIT_OK;
 }
 
@@ -193,11 +240,14 @@ static int run_trial(const cut_args *a, const horse_config *base, double cut, tr
                      char *err, size_t errlen)
 {
     horse_config cfg = *base;
-    if (cut > 0) {
-        cfg.ground.change_time = a->cut_time;
-        cfg.ground.k_after = (1.0 - cut) * cfg.ground.k_z;
-    } else {
-        cfg.ground.change_time = -1;
+    cfg.ground.change_time = cut > 0 ? a->cut_time : -1;
+    cfg.ground.k_after = cfg.ground.k_z;
+    cfg.ground.push_vx = cfg.ground.step_down = 0.0;
+    switch (a->kind) {
+    case KIND_STIFFNESS: cfg.ground.k_after = (1.0 - cut) * cfg.ground.k_z; break;
+    case KIND_PUSH: cfg.ground.push_vx = cut; break;
+    case KIND_PULL: cfg.ground.push_vx = -cut; break;
+    case KIND_STEP: cfg.ground.step_down = cut; break;
     }
     if (horse_config_check(&cfg, err, errlen) != 0)
         return HORSE_EXIT_BAD_INPUT;
@@ -284,19 +334,23 @@ static int bisect(const cut_args *a, const horse_config *cfg, gait_result *g, in
         r->failed_by = why(&t);
         return 0;
     }
-    if ((rc = try_cut(a, cfg, g, REF_CUT_SURVIVED, &t20, err, errlen)))
-        return rc;
-    if ((rc = try_cut(a, cfg, g, 1.0 - REF_GROUND_SOFT / REF_GROUND_STIFF, &t7, err, errlen)))
-        return rc;
-    r->survived20 = t20.survived[c];
-    r->recovery20 = t20.recovery[c];
-    r->survived7 = t7.survived[c];
-    r->recovery7 = t7.recovery[c];
-    /* Bracket: lo survived, hi failed; start from the trials made. */
+    /* Bracket: lo survived, hi failed; a cut starts from the paper's two cuts. */
     double lo = 0.0, hi = NAN;
     const char *failed_by = "none";
     const trial *known[2] = { &t20, &t7 };
-    for (int j = 0; j < 2; j++) {
+    int n_known = 0;
+    if (a->kind == KIND_STIFFNESS) {
+        if ((rc = try_cut(a, cfg, g, REF_CUT_SURVIVED, &t20, err, errlen)))
+            return rc;
+        if ((rc = try_cut(a, cfg, g, 1.0 - REF_GROUND_SOFT / REF_GROUND_STIFF, &t7, err, errlen)))
+            return rc;
+        r->survived20 = t20.survived[c];
+        r->recovery20 = t20.recovery[c];
+        r->survived7 = t7.survived[c];
+        r->recovery7 = t7.recovery[c];
+        n_known = 2;
+    }
+    for (int j = 0; j < n_known; j++) {
         if (known[j]->survived[c] && known[j]->cut > lo)
             lo = known[j]->cut;
         if (!known[j]->survived[c] && !(known[j]->cut >= hi)) {
@@ -305,13 +359,13 @@ static int bisect(const cut_args *a, const horse_config *cfg, gait_result *g, in
         }
     }
     if (!isfinite(hi)) {
-        if ((rc = try_cut(a, cfg, g, a->max_cut, &t, err, errlen)))
+        if ((rc = try_cut(a, cfg, g, a->max, &t, err, errlen)))
             return rc;
         if (t.survived[c]) {
-            r->largest = a->max_cut;
+            r->largest = a->max;
             return 0;
         }
-        hi = a->max_cut;
+        hi = a->max;
         failed_by = why(&t);
     }
     while (hi - lo > a->tolerance) {
@@ -355,6 +409,57 @@ static void num(FILE *f, double v)
         fputs(",nan", f);
 }
 
+/* The paper's table: one row per gait, the stiffness cut's own columns. */
+static void write_cut_rows(FILE *f, const cut_args *a, const gait_result *res)
+{
+    fputs("gait,speed_m_s,k_ground_n_per_m,cut_time_s", f);
+    for (int c = N_CRIT - 1; c >= 0; c--) {
+        const char *x = crit_suffix[c];
+        fprintf(f, ",baseline_stable%s,largest_cut%s,first_failed_cut%s,failed_by%s,"
+                   "survived_20pct%s,recovery_cycles_20pct%s,survived_fig7%s,"
+                   "recovery_cycles_fig7%s",
+                x, x, x, x, x, x, x, x);
+    }
+    fputs(",trials,paper_cut\n", f);
+    for (int g = 0; g < a->n_gaits; g++) {
+        const gait_result *r = &res[g];
+        fprintf(f, "%s,%g,%g,%g", r->gait, r->speed, r->k_ground, a->cut_time);
+        for (int c = N_CRIT - 1; c >= 0; c--) {
+            const crit_result *q = &r->crit[c];
+            fprintf(f, ",%d", q->baseline);
+            num(f, q->largest);
+            num(f, q->first_failed);
+            fprintf(f, ",%s,%d,%d,%d,%d", q->failed_by, q->survived20, q->recovery20,
+                    q->survived7, q->recovery7);
+        }
+        fprintf(f, ",%d,%g\n", r->n_trials, REF_CUT_SURVIVED);
+    }
+}
+
+/* A push, pull or step: the magnitude in its unit, no paper columns. */
+static void write_disturbance_rows(FILE *f, const cut_args *a, const gait_result *res)
+{
+    fputs("gait,speed_m_s,disturbance,unit,cut_time_s", f);
+    for (int c = N_CRIT - 1; c >= 0; c--) {
+        const char *x = crit_suffix[c];
+        fprintf(f, ",baseline_stable%s,largest%s,first_failed%s,failed_by%s", x, x, x, x);
+    }
+    fputs(",trials\n", f);
+    for (int g = 0; g < a->n_gaits; g++) {
+        const gait_result *r = &res[g];
+        fprintf(f, "%s,%g,%s,%s,%g", r->gait, r->speed, kinds[a->kind].name,
+                kinds[a->kind].unit, a->cut_time);
+        for (int c = N_CRIT - 1; c >= 0; c--) {
+            const crit_result *q = &r->crit[c];
+            fprintf(f, ",%d", q->baseline);
+            num(f, q->largest);
+            num(f, q->first_failed);
+            fprintf(f, ",%s", q->failed_by);
+        }
+        fprintf(f, ",%d\n", r->n_trials);
+    }
+}
+
 int cmd_cut(int argc, char **argv)
 {
     cut_args a;
@@ -388,17 +493,20 @@ int cmd_cut(int argc, char **argv)
         free(res);
         return HORSE_EXIT_FAILURE;
     }
+    const kind_info *k = &kinds[a.kind];
     char head[512];
     snprintf(head, sizeof head,
-             "cut requested at t = %g s; success: a %d-cycle window passing the stability test\n"
-             "(footnote 5, p < %.2g, every cycle clean) starting at most %d cycles after the cut;\n"
-             "bisection to %g; paper_cut: 20 %% or more survived at every speed [paper]",
-             a.cut_time, a.window, RECOVERY_ALPHA, a.max_cycles, a.tolerance);
+             "%s requested at t = %g s; success: a %d-cycle window passing the stability test\n"
+             "(footnote 5, p < %.2g, every cycle clean) starting at most %d cycles after it;\n"
+             "bisection to %g %s%s",
+             k->what, a.cut_time, a.window, RECOVERY_ALPHA, a.max_cycles, a.tolerance, k->unit,
+             a.kind == KIND_STIFFNESS ? "; paper_cut: 20 % or more survived at every speed [paper]"
+                                      : "");
     out_provenance(o.f, argc, argv, head);
     for (int g = 0; g < a.n_gaits; g++)
         for (int j = 0; j < res[g].n_trials; j++) {
             const trial *t = &res[g].trials[j];
-            fprintf(o.f, "# trial %s cut %.4f: %s", res[g].gait, t->cut,
+            fprintf(o.f, "# trial %s %s %.4f %s: %s", res[g].gait, k->name, t->cut, k->unit,
                     t->fell ? "fell" : "upright");
             for (int c = N_CRIT - 1; c >= 0; c--) {
                 fprintf(o.f, "; %s: ", c ? "strict" : "paper's test");
@@ -411,28 +519,10 @@ int cmd_cut(int argc, char **argv)
                 fprintf(o.f, " (fell at t = %.3f s)", t->t_end);
             fputc('\n', o.f);
         }
-    fputs("gait,speed_m_s,k_ground_n_per_m,cut_time_s", o.f);
-    for (int c = N_CRIT - 1; c >= 0; c--) {
-        const char *x = crit_suffix[c];
-        fprintf(o.f, ",baseline_stable%s,largest_cut%s,first_failed_cut%s,failed_by%s,"
-                     "survived_20pct%s,recovery_cycles_20pct%s,survived_fig7%s,"
-                     "recovery_cycles_fig7%s",
-                x, x, x, x, x, x, x, x);
-    }
-    fputs(",trials,paper_cut\n", o.f);
-    for (int g = 0; g < a.n_gaits; g++) {
-        const gait_result *r = &res[g];
-        fprintf(o.f, "%s,%g,%g,%g", r->gait, r->speed, r->k_ground, a.cut_time);
-        for (int c = N_CRIT - 1; c >= 0; c--) {
-            const crit_result *q = &r->crit[c];
-            fprintf(o.f, ",%d", q->baseline);
-            num(o.f, q->largest);
-            num(o.f, q->first_failed);
-            fprintf(o.f, ",%s,%d,%d,%d,%d", q->failed_by, q->survived20, q->recovery20,
-                    q->survived7, q->recovery7);
-        }
-        fprintf(o.f, ",%d,%g\n", r->n_trials, REF_CUT_SURVIVED);
-    }
+    if (a.kind == KIND_STIFFNESS)
+        write_cut_rows(o.f, &a, res);
+    else
+        write_disturbance_rows(o.f, &a, res);
     if (out_file_commit(&o, err, sizeof err) != 0) {
         fprintf(stderr, "horse cut: %s\n", err);
         free(res);
@@ -443,14 +533,17 @@ int cmd_cut(int argc, char **argv)
         for (int c = N_CRIT - 1; c >= 0; c--) {
             const crit_result *q = &r->crit[c];
             const char *name = c ? "strict" : "paper's test";
-            if (q->baseline)
+            if (!q->baseline)
+                printf("cut: %s (%s): no stable limit cycle undisturbed (%s); nothing tried\n",
+                       r->gait, name, q->failed_by);
+            else if (a.kind != KIND_STIFFNESS)
+                printf("cut: %s (%s): survives a %s of %.3g %s (fails at %.3g: %s)\n", r->gait,
+                       name, k->name, q->largest, k->unit, q->first_failed, q->failed_by);
+            else
                 printf("cut: %s (%s): survives a cut of %.0f %% (fails at %.0f %%: %s); 20 %%: %s; "
                        "Fig. 7's 27.6 %%: %s\n",
                        r->gait, name, 100 * q->largest, 100 * q->first_failed, q->failed_by,
                        q->survived20 ? "yes" : "no", q->survived7 ? "yes" : "no");
-            else
-                printf("cut: %s (%s): no stable limit cycle without a cut (%s); nothing cut\n",
-                       r->gait, name, q->failed_by);
         }
     }
     free(res);

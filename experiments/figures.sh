@@ -103,7 +103,8 @@ if [ $DATA_ONLY = 0 ]; then
     esac
 fi
 
-mkdir -p "$DATA/phases" "$DATA/sweep" "$DATA/cut" "$DATA/sequence" "$DATA/disturb" \
+mkdir -p "$DATA/phases" "$DATA/sweep" "$DATA/cut" "$DATA/push" "$DATA/pull" "$DATA/step" \
+    "$DATA/sequence" "$DATA/disturb" \
     "$TABLES" "$LOGS" || die "cannot create $OUT"
 
 # ------------------------------------------------------------ jobs
@@ -131,6 +132,17 @@ for g in "${GAITS[@]}"; do
     add_job "cut $s" "$DATA/cut/$s.csv" "$g $HORSE" \
         "$HORSE cut $g --out $DATA/cut/$s.csv"
 done
+# The robustness map (issue 5): the same bisection for a push, a pull and a step down.
+ROBUST_KINDS="push pull step"
+if [ $DATA_ONLY = 0 ]; then
+    for g in "${GAITS[@]}"; do
+        s=$(stem "$g")
+        for k in $ROBUST_KINDS; do
+            add_job "$k $s" "$DATA/$k/$s.csv" "$g $HORSE" \
+                "$HORSE cut $g --disturbance $k --out $DATA/$k/$s.csv"
+        done
+    done
+fi
 if [ $DATA_ONLY = 0 ] || [ -f "$GAIT_DIR/$DISTURB_GAIT.ini" ]; then
 add_job "disturb $DISTURB_GAIT" "$DATA/disturb/$DISTURB_GAIT/disturb_summary.csv" \
     "$GAIT_DIR/$DISTURB_GAIT.ini $HORSE" \
@@ -162,14 +174,16 @@ add_job "sequence $FIG_GAIT" "$DATA/sequence/$FIG_GAIT/animation_segments.csv" \
     "$HORSE sequence $GAIT_DIR/$FIG_GAIT.ini --out $DATA/sequence/$FIG_GAIT"
 N_SIM=${#J_NAME[@]}
 
-# The tables need every sweep, cut and phases job.
-table_inputs="$HORSE ${GAITS[*]}"
+# The tables need every sweep, cut, push, pull, step and phases job (and run only
+# without --data-only).
+table_inputs="$HORSE ${GAITS[*]} tests/reference/results.csv"
 for g in "${GAITS[@]}"; do
     s=$(stem "$g")
     table_inputs+=" $DATA/sweep/$s.csv $DATA/cut/$s.csv $DATA/phases/$s/phases_cycles.csv"
+    for k in $ROBUST_KINDS; do table_inputs+=" $DATA/$k/$s.csv"; done
 done
-add_job "table" "$TABLES/table_gaits.csv" "$table_inputs" \
-    "$HORSE table ${GAITS[*]} --data $DATA --out $TABLES"
+add_job "table" "$TABLES/table_robustness.csv" "$table_inputs" \
+    "$HORSE table ${GAITS[*]} --data $DATA --out $TABLES --robustness tests/reference/results.csv"
 N_TABLE=${#J_NAME[@]}
 
 # The figures, after the tables.
@@ -198,6 +212,7 @@ add_job "fig6 animation" "$OUT/fig6_animation.gif" "figures/fig6_animation.gp $G
 add_job "fig7" "$OUT/fig7_disturbance.png" "figures/fig7_disturbance.gp $GP_COMMON figures/ref/fig7_disturbance.csv $DATA/disturb/$DISTURB_GAIT/disturb_summary.csv" "$(gp_cmd figures/fig7_disturbance.gp $OUT/fig7_disturbance.pdf)"
 add_job "fig8" "$OUT/fig8_stride.png" "figures/fig8_stride.gp $GP_COMMON figures/ref/fig8a_heglund.csv figures/ref/fig8a_wickler.csv figures/ref/fig8b_alexander.csv figures/ref/paper_model.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig8_stride.gp $OUT/fig8_stride.pdf)"
 add_job "fig9" "$OUT/fig9_cost.png" "figures/fig9_cost.gp $GP_COMMON figures/ref/fig9_horse_cost.csv figures/ref/table1_co.csv figures/ref/table2_co.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig9_cost.gp $OUT/fig9_cost.pdf)"
+add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv" "$(gp_cmd figures/fig_robustness.gp $OUT/fig_robustness.pdf)"
 prec_inputs="figures/fig_precision.gp $GP_COMMON"
 for s in $PRECISION_GAITS; do prec_inputs+=" $DATA/precision/$s.csv"; done
 add_job "fig precision" "$OUT/fig_precision.png" "$prec_inputs" "gnuplot -e \"data='$DATA'; out='$OUT'; precision_gaits='$PRECISION_GAITS'\" figures/fig_precision.gp && pdf_date $OUT/fig_precision.pdf"

@@ -145,6 +145,8 @@ static const gait_param table[] = {
     DBL("ground", "c_x", ground.c_x, 0, 1e7, "N s/m", "horizontal ground damping per foot"),
     DBL("ground", "change_time", ground.change_time, -1, 1e6, "s", "stiffness changes at the first all-feet-up moment after this; < 0: never"),
     POS("ground", "k_after", ground.k_after, 1e9, "N/m", "k_z and k_x after the change"),
+    DBL("ground", "push_vx", ground.push_vx, -10, 10, "m/s", "forward velocity added to the whole horse at the change (a push; < 0 backward)"),
+    DBL("ground", "step_down", ground.step_down, 0, 1, "m", "the ground falls by this at the change (a step down crossed in the air)"),
 
     /* [start]: horse_start_params. */
     DBL("start", "foot_clearance", start.foot_clearance, 0, 2, "m", "initial height of the lowest foot"),

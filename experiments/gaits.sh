@@ -18,6 +18,9 @@
 # EVAL_TIME 14 s covers the 5 s transient and the 20 cycles of `horse check`.
 #   EXTEND [16], MAX_GENERATIONS [48]: a speed whose gait fails `horse check` is
 #   searched on, EXTEND generations at a time, up to MAX_GENERATIONS.
+# Some speeds were searched with other settings (eval_time_at, generations_at and
+# genes_at below, as their files' "reproduce" lines say); those override the
+# environment at that speed.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,6 +41,16 @@ extend=${EXTEND:-16}
 max_generations=${MAX_GENERATIONS:-48}
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
+
+# Per-speed settings of the committed table. 30 s evaluations: a 14 s search at
+# 5.2 m/s found a gait that passed after 5 s and drifted into an unclean period-2
+# gallop after 16 s. From 6.8 m/s the fore target angles may reach 1.3 rad: every
+# gait from 5.2 to 6.4 m/s put fore1 on the default range's edge (0.89-0.9 rad), and
+# with that edge the 6.8 m/s search failed (docs/search.md).
+declare -A eval_time_at=([5.2]=30 [6.8]=30 [7.2]=30 [7.4]=30 [7.8]=30)
+declare -A generations_at=([5.2]=24 [6.8]=24 [7.2]=24 [7.4]=24 [7.8]=24)
+wide_fore="--gene gait.fore1_angle=-0.3:1.3 --gene gait.fore2_angle=-0.3:1.3"
+declare -A genes_at=([6.8]="$wide_fore" [7.2]="$wide_fore" [7.4]="$wide_fore" [7.8]="$wide_fore")
 
 # Fixed across speeds, settled at the slowest one (ranges: docs/search.md).
 fixed_genes=(
@@ -86,8 +99,11 @@ for u in "${speeds[@]}"; do
     if [ -z "$previous" ]; then
         args=(--population "$first_population" --generations "$first_generations" "${fixed_genes[@]}")
     else
-        args=(--population "$population" --generations "$generations" --base "$previous")
+        args=(--population "$population" --generations "${generations_at[$u]:-$generations}"
+              --base "$previous")
     fi
+    # shellcheck disable=SC2206 # word-split on purpose: "--gene a --gene b"
+    args+=(${genes_at[$u]:-})
     # A speed counts as done when its gait passes. Until then
     # the search is extended by `extend` generations at a time (resuming its
     # own checkpoint), up to max_generations; the chain then goes on either
@@ -103,7 +119,8 @@ for u in "${speeds[@]}"; do
             status=0
             gen_args=("${args[@]}")
             gen_args[3]=$g
-            "$horse" search --speed "$u" --out "$out" --seed "$seed" --eval-time "$eval_time" \
+            "$horse" search --speed "$u" --out "$out" --seed "$seed" \
+                --eval-time "${eval_time_at[$u]:-$eval_time}" \
                 "${gen_args[@]}" "${threads[@]}" "${resume[@]}" || status=$?
             if [ "$status" -ne 0 ]; then
                 echo "gaits: the search at $u m/s stopped (exit $status); rerun to continue" >&2

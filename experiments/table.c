@@ -20,7 +20,7 @@
 void usage_table(FILE *f)
 {
     fprintf(f,
-            "usage: horse table GAIT.ini... --data DIR --out DIR\n"
+            "usage: horse table GAIT.ini... --data DIR --out DIR [--robustness RESULTS.csv]\n"
             "\n"
             "Collects, for each gait file STEM.ini in the order given, DIR/sweep/STEM.csv\n"
             "(horse sweep), DIR/cut/STEM.csv (horse cut) and DIR/phases/STEM/onsets.csv\n"
@@ -39,6 +39,12 @@ void usage_table(FILE *f)
             "  table_onsets         retraction onsets against the horse's\n"
             "  table_params         the paper's parameters beside ours\n"
             "  table_gaits          the six searched unknowns of each gait\n"
+            "With --robustness, also (issue 5's robustness map):\n"
+            "  table_robustness     the largest stiffness cut, forward and backward push and\n"
+            "                       step down survived (DIR/{cut,push,pull,step}/STEM.csv,\n"
+            "                       horse cut --disturbance), and the largest Floquet\n"
+            "                       modulus, floquet_max_abs of RESULTS.csv (the regression\n"
+            "                       reference of make reference: horse orbit; empty: none)\n"
             "Each file is written to a temporary file and renamed.\n"
             "\n"
             "exit status: 0 done, 2 bad input (a missing or malformed file), 1 failure.\n");
@@ -48,6 +54,7 @@ typedef struct table_args {
     const char *gaits[MAX_GAITS];
     int n_gaits;
     const char *data, *out;
+    const char *results;        /* --robustness: the regression reference, or NULL */
     int help;
 } table_args;
 
@@ -80,6 +87,10 @@ static int parse_args(int argc, char **argv, table_args *a)
             if (missing || !v[0])
                 return bad_usage("%s needs a directory", arg);
             a->out = v;
+        } else if (cli_option_value(argc, argv, &i, "--robustness", &v, &missing)) {
+            if (missing || !v[0])
+                return bad_usage("%s needs the regression reference (results.csv)", arg);
+            a->results = v;
         } else {
             return bad_usage("unknown option '%s'", arg);
         }
@@ -99,6 +110,7 @@ typedef struct gait_data {
     char stem[256];
     horse_config cfg;
     csv_table sweep, cut, onsets;
+    csv_table push, pull, step;     /* --robustness only */
 } gait_data;
 
 static int load_one(const char *path, csv_table *t, int rows_wanted)
@@ -133,6 +145,15 @@ static int load(const table_args *a, int g, gait_data *d)
     snprintf(path, sizeof path, "%s/phases/%s/onsets.csv", a->data, d->stem);
     if ((rc = load_one(path, &d->onsets, 4)))
         return rc;
+    if (!a->results)
+        return 0;
+    const char *kind[3] = { "push", "pull", "step" };
+    csv_table *t[3] = { &d->push, &d->pull, &d->step };
+    for (int k = 0; k < 3; k++) {
+        snprintf(path, sizeof path, "%s/%s/%s.csv", a->data, kind[k], d->stem);
+        if ((rc = load_one(path, t[k], 1)))
+            return rc;
+    }
     return 0;
 }
 
@@ -605,6 +626,59 @@ static int table_gaits(const char *dir, const gait_data *d, int n, int argc, cha
 }
 
 /* gaits.csv: the sweep rows with the cut and onset columns beside them. */
+/* The robustness map: what each gait survives, and how fast it forgets. */
+static int table_robustness(const char *dir, const char *results, const gait_data *d, int n,
+                            int argc, char **argv)
+{
+    csv_table ref;
+    if (load_one(results, &ref, 1))
+        return HORSE_EXIT_BAD_INPUT;
+    static table t;
+    memset(&t, 0, sizeof t);
+    t.name = "table_robustness";
+    t.caption = "Robustness of our gaits: the largest disturbance after which a 20-cycle window "
+                "starting at most 20 cycles later passes the stability test with every cycle "
+                "clean (trends: by the trend test alone), each applied at the first moment "
+                "after 5 s with every foot in the air: a cut of the ground stiffness, a "
+                "forward or backward push (velocity added to the whole horse; 1 m/s is an "
+                "impulse of 135 N s), a step down. |mu|: the largest non-trivial Floquet "
+                "multiplier modulus of the gait's limit cycle (horse orbit, make reference; "
+                "-- where it does not converge).";
+    t.notes = "sources: horse cut --disturbance stiffness|push|pull|step (DIR/{cut,push,pull,step});\n"
+              "floquet_max_abs of the regression reference (tests/reference/results.csv)";
+    const char *ch[] = { "speed_m_s", "cut_pct", "cut_paper_pct", "push_m_s", "push_paper_m_s",
+                         "pull_m_s", "pull_paper_m_s", "step_cm", "step_paper_cm",
+                         "floquet_max_abs" };
+    const char *th[] = { "$U$ (m/s)", "cut (\\%)", "trends", "push (m/s)", "trends",
+                         "pull (m/s)", "trends", "step (cm)", "trends", "$|\\mu|_{max}$" };
+    t.n_cols = 10;
+    for (int c = 0; c < t.n_cols; c++) {
+        t.csv_head[c] = ch[c];
+        t.tex_head[c] = th[c];
+    }
+    for (int g = 0; g < n; g++) {
+        cell(&t, 0, "%.1f", sw(&d[g], "speed_m_s"));
+        cell(&t, 1, "%.0f", 100.0 * csv_number(&d[g].cut, 0, "largest_cut"));
+        cell(&t, 2, "%.0f", 100.0 * csv_number(&d[g].cut, 0, "largest_cut_paper"));
+        cell(&t, 3, "%.2f", csv_number(&d[g].push, 0, "largest"));
+        cell(&t, 4, "%.2f", csv_number(&d[g].push, 0, "largest_paper"));
+        cell(&t, 5, "%.2f", csv_number(&d[g].pull, 0, "largest"));
+        cell(&t, 6, "%.2f", csv_number(&d[g].pull, 0, "largest_paper"));
+        cell(&t, 7, "%.1f", 100.0 * csv_number(&d[g].step, 0, "largest"));
+        cell(&t, 8, "%.1f", 100.0 * csv_number(&d[g].step, 0, "largest_paper"));
+        double mu = NAN;
+        for (int r = 0; r < ref.n_rows; r++) {
+            const char *name = csv_text(&ref, r, "gait");
+            if (name && strcmp(name, d[g].stem) == 0)
+                mu = csv_number(&ref, r, "floquet_max_abs");
+        }
+        cell(&t, 9, "%.3f", mu);
+        t.n_rows++;
+    }
+    csv_free(&ref);
+    return write_table(dir, &t, argc, argv);
+}
+
 static int write_gaits(const char *dir, const gait_data *d, int n, int argc, char **argv)
 {
     static const char *const cut_cols[] = { "baseline_stable", "largest_cut", "first_failed_cut",
@@ -691,10 +765,15 @@ int cmd_table(int argc, char **argv)
         rc = table_params(a.out, d, a.n_gaits, argc, argv);
     if (rc == 0)
         rc = table_gaits(a.out, d, a.n_gaits, argc, argv);
+    if (rc == 0 && a.results)
+        rc = table_robustness(a.out, a.results, d, a.n_gaits, argc, argv);
     for (int g = 0; g < a.n_gaits; g++) {
         csv_free(&d[g].sweep);
         csv_free(&d[g].cut);
         csv_free(&d[g].onsets);
+        csv_free(&d[g].push);
+        csv_free(&d[g].pull);
+        csv_free(&d[g].step);
     }
     free(d);
     if (rc == 0)

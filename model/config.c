@@ -63,6 +63,8 @@ void horse_default_config(horse_config *c)
     g->c_x = g->c_z;
     g->change_time = -1.0;
     g->k_after = 698.0e3;  /* paper, Fig. 7 */
+    g->push_vx = 0.0;
+    g->step_down = 0.0;
 
     c->start.foot_clearance = 0.047;
     c->start.vx = -1.0;

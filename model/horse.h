@@ -48,9 +48,16 @@ typedef struct horse_ground_params {
     int enabled;                    /* 0: no ground at all (free fall tests) */
     double k_z, c_z;                /* N/m, N s/m vertical */
     double k_x, c_x;                /* N/m, N s/m horizontal */
-    double change_time;             /* s, stiffness change at the first moment after this with
-                                       every foot out of the ground; < 0: never */
+    double change_time;             /* s, the change (disturbance) happens at the first moment
+                                       after this with every foot out of the ground; < 0: never */
     double k_after;                 /* N/m, k_z and k_x after the change */
+    double push_vx;                 /* m/s, added to the forward velocity of every body at the
+                                       change: a horizontal push of (total mass) x push_vx N s
+                                       at the centre of mass; < 0 pushes backward */
+    double step_down;               /* m, the ground level falls by this at the change: a step down
+                                       whose edge the horse crosses in the air. Heights stay
+                                       measured from the ground under the horse, so the model
+                                       raises the horse by this instead. */
 } horse_ground_params;
 
 /* Initial state: airborne, joints at their targets, moving forward. */

@@ -27,6 +27,7 @@ struct Discrete {
     double k_scale;                // ground stiffness / nominal
     int ground_stage;              // 0 waiting for change_time, 1 waiting for an aerial phase, 2 changed
     double lost_elastic;           // J, horizontal spring energy released at lift-off
+    double injected;               // J, energy the push or step down of the change added
     long events;
 };
 
@@ -180,6 +181,7 @@ struct horse_sim {
     }
 
     void settle(State &s, double t_event) const;
+    void disturb(State &s, Discrete &d) const;
     void fire_callbacks(const Discrete &before, const Discrete &after, double t) const;
 };
 
@@ -349,8 +351,25 @@ private:
 
 } // namespace
 
+// The push and the step down of the change, with every foot in the air: the
+// Planar root's x velocity and height carry every body with them, so no joint
+// and no foot force changes; the energy they add goes to the book.
+void horse_sim::disturb(State &s, Discrete &d) const
+{
+    const double dv = cfg.ground.push_vx, dz = cfg.ground.step_down;
+    if (dv == 0.0 && dz == 0.0)
+        return;
+    const double m = matter.calcSystemMass(s);
+    const double vx = matter.calcSystemMassCenterVelocityInGround(s)[0];
+    d.injected += m * (vx * dv + 0.5 * dv * dv) + m * cfg.body.gravity * dz;
+    s.updU()[ui_body + 1] += dv;
+    s.updQ()[qi_body + 2] += dz;
+    system.realize(s, Stage::Velocity);
+}
+
 // After any event: let the controller apply its due transitions, and make a
-// pending ground change once every foot is out of the ground.
+// pending ground change (and its push or step) once every foot is out of the
+// ground.
 void horse_sim::settle(State &s, double t) const
 {
     system.realize(s, Stage::Velocity);
@@ -363,6 +382,7 @@ void horse_sim::settle(State &s, double t) const
         if (airborne) {
             d.k_scale = cfg.ground.k_after / cfg.ground.k_z;
             d.ground_stage = 2;
+            disturb(s, d);
         }
     }
     if (cfg.sim.drive == DRIVE_GALLOP) {
@@ -612,7 +632,8 @@ static void fill_sample(const horse_sim *h, const State &s, double e0, horse_sam
     o->e_gravity = en.gravity;
     o->e_elastic = en.elastic;
     o->energy_balance = (en.kinetic + en.gravity + en.elastic - e0) -
-                        (o->work_actuators - o->dissipated_ground - o->dissipated_stops);
+                        (o->work_actuators - o->dissipated_ground - o->dissipated_stops) -
+                        d.injected;
 }
 
 // A trunk segment in the ground, or a state no gallop can reach: the run ends.
@@ -786,6 +807,7 @@ static void apply_state(const horse_sim *h, const horse_state &hs, State &s, boo
     d.ground_stage = hs.ground_stage;
     d.k_scale = hs.ground_stage == 2 ? h->cfg.ground.k_after / h->cfg.ground.k_z : 1.0;
     d.lost_elastic = 0.0;
+    d.injected = 0.0;
     d.events = 0;
     h->system.realize(s, Stage::Velocity);
     if (update && h->cfg.sim.drive == DRIVE_GALLOP) {

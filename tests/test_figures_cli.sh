@@ -64,6 +64,11 @@ run 2 "phases --min-cycles > --cycles" -- phases "$gait" --out "$work/x" --cycle
 run 2 "sequence bad --frames" -- sequence "$gait" --out "$work/x" --frames 1
 run 2 "disturb bad --k-after" -- disturb "$gait" --out "$work/x" --k-after soft
 run 2 "cut bad --tolerance" -- cut "$gait" --out "$work/x.csv" --tolerance 0
+run 2 "cut unknown --disturbance" -- cut "$gait" --out "$work/x.csv" --disturbance shove
+contains "$work/err" "shove" "cut names the unknown disturbance"
+run 2 "cut --max beyond a cut's range" -- cut "$gait" --out "$work/x.csv" --max 1.5
+run 2 "cut --tolerance above half of --max" -- cut "$gait" --out "$work/x.csv" --disturbance step --max 0.1 --tolerance 0.06
+run 2 "table --robustness without its file" -- table "$gait" --data "$work/nodata" --out "$work/x" --robustness
 run 2 "table without --data" -- table "$gait" --out "$work/x"
 run 2 "table with no data" -- table "$gait" --data "$work/nodata" --out "$work/x"
 contains "$work/err" "nodata/sweep/gallop-5.0.csv" "table names the missing file"
@@ -85,8 +90,14 @@ run 0 "sweep" -- sweep "$gait" --transient 2 --cycles 4 --out "$d/sweep/gallop-5
 contains "$d/sweep/gallop-5.0.csv" "stride_frequency_hz" "sweep header names its columns"
 run 0 "cut" -- cut "$gait" --cut-time 1 --window 3 --max-cycles 2 --tolerance 0.3 --out "$d/cut/gallop-5.0.csv"
 contains "$d/cut/gallop-5.0.csv" "largest_cut" "cut header"
-run 0 "table" -- table "$gait" --data "$d" --out "$work/tables"
-for t in gaits.csv table_cost.tex table_mechanics.tex table_ground.tex table_onsets.tex table_params.tex table_gaits.tex; do
+for k in push pull step; do
+    run 0 "cut --disturbance $k" -- cut "$gait" --disturbance "$k" --cut-time 1 --window 3 --max-cycles 2 --max 0.2 --tolerance 0.1 --out "$d/$k/gallop-5.0.csv"
+    contains "$d/$k/gallop-5.0.csv" "gallop-5.0,5,$k," "cut --disturbance $k writes its row"
+done
+printf 'gait,floquet_max_abs\ngallop-5.0,0.5\n' > "$work/results.csv"
+run 0 "table" -- table "$gait" --data "$d" --out "$work/tables" --robustness "$work/results.csv"
+contains "$work/tables/table_robustness.csv" ",0.500" "table_robustness takes the modulus from --robustness"
+for t in gaits.csv table_cost.tex table_mechanics.tex table_ground.tex table_onsets.tex table_params.tex table_gaits.tex table_robustness.tex; do
     exists "$work/tables/$t" "table writes $t"
 done
 contains "$work/tables/table_cost.tex" "\\toprule" "LaTeX table uses booktabs"

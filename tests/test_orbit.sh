@@ -12,6 +12,11 @@
 #     max_modulus equals the file's floquet_max_abs within its tol_floquet_max_abs,
 #     the numerical regression check of the multipliers (horse regress leaves it
 #     to this test, which has the orbit at hand: --no-orbit).
+# (e) a small disturbance decays at the dominant multiplier (issue 5's consistency
+#     check): from the start file with pitch_rate raised by 0.002 rad/s, --follow 40
+#     at the orbit's accuracy; the least-squares slope of ln drift over cycles 10-40
+#     (the faster modes gone) gives a decay per cycle that must equal max_modulus
+#     within 0.03. docs/orbit.md measured 0.002 on an earlier gait.
 # Usage: test_orbit.sh [--reference RESULTS.csv] HORSE_BINARY GAIT_DIR SPEED...
 set -u
 reference=""
@@ -92,6 +97,32 @@ print("%s m/s: drift per cycle from the orbit's start: %s" % (u, " ".join("%.1e"
 if not max(drift) < 1e-6:
     print("FAILED: %s m/s: a run from the orbit's start drifts by %g in a cycle (bound 1e-6)"
           % (u, max(drift)))
+    sys.exit(1)
+EOF
+    # (e) The decay of a small disturbance against the dominant multiplier.
+    pitch_rate=$(awk '/^\[/ { in_state = ($0 ~ /^\[state\]/) }
+                      in_state && $1 == "pitch_rate" { print $3 + 0.002; exit }' "$start")
+    if [ -z "$pitch_rate" ]; then fail "$u m/s: no [state] pitch_rate in $start"; continue; fi
+    "$horse" orbit "$start" --follow 40 --set state.pitch_rate="$pitch_rate" --json \
+        > "$tmp/decay.json"
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow from a disturbed start, exit $status"; continue; fi
+    python3 - "$tmp/decay.json" "$tmp/orbit.json" "$u" <<'EOF' && pass || failed=$((failed + 1))
+import json, math, sys
+f = json.load(open(sys.argv[1]))
+mu = json.load(open(sys.argv[2]))["max_modulus"]
+u = sys.argv[3]
+pts = [(c["cycle"], math.log(c["drift"])) for c in f["cycles"] if c["cycle"] >= 10 and c["drift"] > 0]
+n = len(pts)
+mk = sum(k for k, _ in pts) / n
+ml = sum(l for _, l in pts) / n
+slope = sum((k - mk) * (l - ml) for k, l in pts) / sum((k - mk) ** 2 for k, _ in pts)
+decay = math.exp(slope)
+print("%s m/s: a 0.002 rad/s pitch-rate disturbance decays by %.4f per cycle (cycles 10-40); "
+      "max_modulus %.4f; difference %+.4f" % (u, decay, mu, decay - mu))
+if not abs(decay - mu) <= 0.03:
+    print("FAILED: %s m/s: decay %.4f per cycle is not the dominant multiplier's %.4f within 0.03"
+          % (u, decay, mu))
     sys.exit(1)
 EOF
 done

@@ -254,9 +254,88 @@ static void test_ground_change(void)
     CHECK_NEAR(l.prev.ground_k, 698e3, 1e-6, "ground stiffness after the change (N/m)");
 }
 
+/* The push and the step down of issue 5's robustness maps ride on the same
+ * change: in the aerial phase after it, the centre of mass moves exactly as
+ * in an undisturbed run plus the push (velocity) and the step (height), and
+ * the energy book still closes. */
+#define SERIES_MAX 4096
+typedef struct {
+    int n;
+    double t[SERIES_MAX], vx[SERIES_MAX], z[SERIES_MAX];
+    int air[SERIES_MAX];
+    run_log energy;
+} series;
+
+static int keep_sample(const horse_sample *s, void *user)
+{
+    series *x = user;
+    if (x->n < SERIES_MAX) {
+        x->t[x->n] = s->t;
+        x->vx[x->n] = s->com_vx;
+        x->z[x->n] = s->com_z;
+        int air = 1;
+        for (int i = 0; i < LIMB_COUNT; i++)
+            air = air && !s->contact[i];
+        x->air[x->n] = air;
+        x->n++;
+    }
+    return log_sample(s, &x->energy);
+}
+
+static void run_series(const horse_config *c, series *x)
+{
+    char err[256];
+    memset(x, 0, sizeof *x);
+    horse_sim *h = horse_sim_create(c, err, sizeof err);
+    CHECK(h != NULL, "%s", err);
+    if (!h)
+        return;
+    horse_result r;
+    horse_sim_run(h, 2.0, keep_sample, NULL, x, &r);
+    horse_sim_destroy(h);
+    CHECK(r.t_end > 1.6, "the run ended at %.3f s: %s", r.t_end, r.reason);
+}
+
+static void test_push_and_step(double push, double step)
+{
+    static series plain, hit;
+    horse_config c;
+    horse_default_config(&c);
+    c.sim.accuracy = 1e-6;
+    run_series(&c, &plain);
+    c.ground.change_time = 1.0;
+    c.ground.k_after = c.ground.k_z;
+    c.ground.push_vx = push;
+    c.ground.step_down = step;
+    run_series(&c, &hit);
+    int k = 0, n = hit.n < plain.n ? hit.n : plain.n;
+    while (k < n && fabs(hit.vx[k] - plain.vx[k]) + fabs(hit.z[k] - plain.z[k]) < 1e-9)
+        k++;
+    CHECK(k < n && hit.t[k] >= 1.0 && hit.t[k] < 1.5, "push %g m/s, step %g m: changed at %.4f s",
+          push, step, k < n ? hit.t[k] : -1.0);
+    int checked = 0;
+    double worst_v = 0, worst_z = 0;
+    for (; k < n && hit.air[k] && plain.air[k]; k++, checked++) {
+        double ev = fabs(hit.vx[k] - plain.vx[k] - push);
+        double ez = fabs(hit.z[k] - plain.z[k] - step);
+        worst_v = ev > worst_v ? ev : worst_v;
+        worst_z = ez > worst_z ? ez : worst_z;
+    }
+    CHECK(checked >= 20, "only %d samples in the air after the change", checked);
+    CHECK(worst_v < 1e-5, "push %g m/s: centre-of-mass velocity off by %.3g m/s in the air", push,
+          worst_v);
+    CHECK(worst_z < 1e-5, "step %g m: centre-of-mass height off by %.3g m in the air", step,
+          worst_z);
+    CHECK(hit.energy.max_balance < 5e-4 * hit.energy.max_energy,
+          "push %g, step %g: energy balance residual %.4g J of %.1f J", push, step,
+          hit.energy.max_balance, hit.energy.max_energy);
+}
+
 int main(void)
 {
     test_ground_change();
+    test_push_and_step(0.4, 0.0);
+    test_push_and_step(-0.3, 0.05);
     test_mass_table();
     test_passive_tumble();
     test_energy_balance();

@@ -1,0 +1,49 @@
+# Beyond the paper (issue 5): the robustness map of our gaits against speed. The largest
+# ground-stiffness cut, forward and backward push and step down each gait survives (a new
+# stable limit cycle within 20 cycles, every cycle clean; open symbols: the trend test
+# alone), and the largest Floquet multiplier modulus of its limit cycle.
+# Data: horse table --robustness (table_robustness.csv).
+figdir = system("dirname '".ARG0."'")
+load figdir.'/common.gp'
+r = tables.'/table_robustness.csv'
+name = 'fig_robustness'
+
+do for [fmt in 'pdf png'] {
+    eval term_for(fmt, name, 18, 12)
+    set multiplot layout 2,2 title 'Robustness against speed: largest disturbance survived, and the Floquet modulus' margins 0.09, 0.98, 0.14, 0.9 spacing 0.1, 0.12
+    set grid lc rgb '#dddddd' lw 1 dt solid
+    set xrange [4.8:8.0]
+    set xlabel 'speed (m/s)'
+    set key top right opaque box lc rgb '#cccccc' samplen 1.5 spacing 1.0
+    set label 90 '{/*0.75 Each disturbance at the first moment after 5 s with every foot in the air. Push: velocity added to the whole horse (1 m/s = 135 N s).}' at screen 0.01, screen 0.05 left
+    set label 91 '{/*0.75 Filled: a 20-cycle window with every cycle clean passes the stability test; open: the trend test alone. |{/Symbol m}|: make reference (horse orbit).}' at screen 0.01, screen 0.015 left
+
+    set title '(a) ground-stiffness cut'
+    set ylabel 'largest cut (%)'
+    set yrange [0:100]
+    plot 20 with lines lc rgb '#000000' dt (4,3) title 'paper: >= 20 %', \
+         r using 'speed_m_s':'cut_pct' with linespoints pt 7 ps 1.2 lc rgb '#b2182b' title 'clean', \
+         r using 'speed_m_s':'cut_paper_pct' with points pt 6 ps 1.5 lc rgb '#b2182b' title 'trends'
+    unset label
+
+    set title '(b) horizontal push'
+    set ylabel 'largest push (m/s)'
+    set yrange [0:*]
+    plot r using 'speed_m_s':'push_m_s' with linespoints pt 7 ps 1.2 lc rgb '#2166ac' title 'forward', \
+         r using 'speed_m_s':'push_paper_m_s' with points pt 6 ps 1.5 lc rgb '#2166ac' notitle, \
+         r using 'speed_m_s':'pull_m_s' with linespoints pt 5 ps 1.2 lc rgb '#ef8a62' title 'backward', \
+         r using 'speed_m_s':'pull_paper_m_s' with points pt 4 ps 1.5 lc rgb '#ef8a62' notitle
+
+    set title '(c) step down'
+    set ylabel 'largest step (cm)'
+    plot r using 'speed_m_s':'step_cm' with linespoints pt 7 ps 1.2 lc rgb '#222222' title 'clean', \
+         r using 'speed_m_s':'step_paper_cm' with points pt 6 ps 1.5 lc rgb '#222222' title 'trends'
+
+    set title '(d) largest Floquet multiplier'
+    set ylabel '|{/Symbol m}|_{max}'
+    set yrange [0:1.1]
+    plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+         r using 'speed_m_s':'floquet_max_abs' with linespoints pt 7 ps 1.2 lc rgb '#b2182b' title 'limit cycle'
+    unset multiplot
+    unset output
+}
