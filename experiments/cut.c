@@ -18,6 +18,7 @@
 
 #define OUTPUT_INTERVAL 0.002   /* s, as horse check */
 #define MAX_TRIALS 64
+#define SCAN_STEPS 10
 
 /* What is disturbed at the change ([ground] change_time, model/horse.h), and
  * the magnitude's unit, default largest trial and tolerance. */
@@ -48,9 +49,10 @@ void usage_cut(FILE *f)
             "stability test (footnote 5; experiments/recovery.h). Found for two criteria:\n"
             "strict (also every cycle of the window clean, as horse check) and the paper's\n"
             "test alone (columns *_paper); a trial serves both. The gait must first pass\n"
-            "the criterion without a cut (the baseline). Bisection\n"
-            "between 0 and --max down to --tolerance assumes that a gait surviving a\n"
-            "cut survives every smaller one. Also tried on their own: the paper's 20 %%\n"
+            "the criterion without a cut (the baseline). The cuts tried go up in tenths\n"
+            "of --max to the first that fails, then bisect below it down to --tolerance:\n"
+            "every tenth below the result survived (survival need not be monotone, so a\n"
+            "larger cut may survive again). Also tried on their own: the paper's 20 %%\n"
             "and the Fig. 7 cut (964 -> 698 kN/m, 27.6 %%).\n"
             "\n"
             "--disturbance KIND makes the same search for another disturbance, at the\n"
@@ -317,7 +319,7 @@ static const char *why(const trial *t)
     return t->fell ? "fell" : "unstable";
 }
 
-/* Bisection for one criterion. */
+/* The largest disturbance survived, by one criterion. */
 static int bisect(const cut_args *a, const horse_config *cfg, gait_result *g, int c, char *err,
                   size_t errlen)
 {
@@ -334,11 +336,7 @@ static int bisect(const cut_args *a, const horse_config *cfg, gait_result *g, in
         r->failed_by = why(&t);
         return 0;
     }
-    /* Bracket: lo survived, hi failed; a cut starts from the paper's two cuts. */
-    double lo = 0.0, hi = NAN;
-    const char *failed_by = "none";
-    const trial *known[2] = { &t20, &t7 };
-    int n_known = 0;
+    /* The paper's two cuts, reported on their own. */
     if (a->kind == KIND_STIFFNESS) {
         if ((rc = try_cut(a, cfg, g, REF_CUT_SURVIVED, &t20, err, errlen)))
             return rc;
@@ -348,25 +346,26 @@ static int bisect(const cut_args *a, const horse_config *cfg, gait_result *g, in
         r->recovery20 = t20.recovery[c];
         r->survived7 = t7.survived[c];
         r->recovery7 = t7.recovery[c];
-        n_known = 2;
     }
-    for (int j = 0; j < n_known; j++) {
-        if (known[j]->survived[c] && known[j]->cut > lo)
-            lo = known[j]->cut;
-        if (!known[j]->survived[c] && !(known[j]->cut >= hi)) {
-            hi = known[j]->cut;
-            failed_by = why(known[j]);
+    /* Up in steps of --max / SCAN_STEPS to the first failure, then bisection
+     * below it: survival need not be monotone (a gait can fall at 10 cm and
+     * survive 15 cm), and so every step tried below the result survived. */
+    double lo = 0.0, hi = NAN;
+    const char *failed_by = "none";
+    for (int k = 1; k <= SCAN_STEPS && !isfinite(hi); k++) {
+        double x = a->max * k / SCAN_STEPS;
+        if ((rc = try_cut(a, cfg, g, x, &t, err, errlen)))
+            return rc;
+        if (t.survived[c]) {
+            lo = x;
+        } else {
+            hi = x;
+            failed_by = why(&t);
         }
     }
     if (!isfinite(hi)) {
-        if ((rc = try_cut(a, cfg, g, a->max, &t, err, errlen)))
-            return rc;
-        if (t.survived[c]) {
-            r->largest = a->max;
-            return 0;
-        }
-        hi = a->max;
-        failed_by = why(&t);
+        r->largest = a->max;
+        return 0;
     }
     while (hi - lo > a->tolerance) {
         double mid = 0.5 * (lo + hi);
@@ -498,8 +497,9 @@ int cmd_cut(int argc, char **argv)
     snprintf(head, sizeof head,
              "%s requested at t = %g s; success: a %d-cycle window passing the stability test\n"
              "(footnote 5, p < %.2g, every cycle clean) starting at most %d cycles after it;\n"
-             "bisection to %g %s%s",
-             k->what, a.cut_time, a.window, RECOVERY_ALPHA, a.max_cycles, a.tolerance, k->unit,
+             "scan in tenths of %g, then bisection to %g %s%s",
+             k->what, a.cut_time, a.window, RECOVERY_ALPHA, a.max_cycles, a.max, a.tolerance,
+             k->unit,
              a.kind == KIND_STIFFNESS ? "; paper_cut: 20 % or more survived at every speed [paper]"
                                       : "");
     out_provenance(o.f, argc, argv, head);
