@@ -156,7 +156,7 @@ set_tests_properties(test_search PROPERTIES LABELS "cli;search" TIMEOUT 120)
 # The committed gait table: each gait passes `horse check` and gallops 60 s.
 # The speeds whose gaits are committed; the table's goal is 5.0 5.2 5.6 6.0
 # 6.4 6.8 7.2 7.4 7.8 m/s (experiments/gaits.sh).
-set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2)
+set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4)
 add_test(NAME test_gaits
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_GAIT_SPEEDS})
