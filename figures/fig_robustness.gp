@@ -10,7 +10,7 @@ name = 'fig_robustness'
 
 do for [fmt in 'pdf png'] {
     eval term_for(fmt, name, 18, 12)
-    set multiplot layout 2,2 title 'Robustness against speed: largest disturbance survived, and the Floquet modulus' margins 0.09, 0.98, 0.14, 0.9 spacing 0.1, 0.12
+    set multiplot layout 2,2 title 'Robustness against speed: largest disturbance survived, and the Floquet modulus' margins 0.09, 0.98, 0.15, 0.88 spacing 0.1, 0.18
     set grid lc rgb '#dddddd' lw 1 dt solid
     set xrange [4.8:8.0]
     set xlabel 'speed (m/s)'
@@ -21,11 +21,13 @@ do for [fmt in 'pdf png'] {
     set title '(a) ground-stiffness cut'
     set ylabel 'largest cut (%)'
     set yrange [0:100]
+    set key bottom left
     plot 20 with lines lc rgb '#000000' dt (4,3) title 'paper: >= 20 %', \
          r using 'speed_m_s':'cut_pct' with linespoints pt 7 ps 1.2 lc rgb '#b2182b' title 'clean', \
          r using 'speed_m_s':'cut_paper_pct' with points pt 6 ps 1.5 lc rgb '#b2182b' title 'trends'
     unset label
 
+    set key top right
     set title '(b) horizontal push'
     set ylabel 'largest push (m/s)'
     set yrange [0:*]
