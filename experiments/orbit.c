@@ -26,15 +26,14 @@
 void usage_orbit(FILE *f)
 {
     fprintf(f,
-            "usage: horse orbit GAIT.ini [--strides P] [--segments N] [--tol X] [--accuracy A]\n"
+            "usage: horse orbit GAIT.ini [--segments N] [--tol X] [--accuracy A]\n"
             "                   [--coarse-accuracy A] [--transient S] [--max-iter N] [--fd-step H]\n"
             "                   [--write-start OUT.ini] [--set section.key=value]...\n"
             "                   [--json] [--verbose]\n"
-            "       horse orbit GAIT.ini --follow N [--strides P] [--accuracy A] [--set ...]\n"
-            "                   [--json]\n"
+            "       horse orbit GAIT.ini --follow N [--accuracy A] [--set ...] [--json]\n"
             "\n"
-            "Find the gait's limit cycle of P strides (default 1) by multiple shooting and\n"
-            "print its residual, period and Floquet multipliers (docs/orbit.md).\n"
+            "Find the gait's period-1 limit cycle by multiple shooting and print its\n"
+            "residual, period and Floquet multipliers (docs/orbit.md).\n"
             "\n"
             "The state is everything that decides the future except the forward\n"
             "position (cyclic): 12 coordinates, 13 speeds, the ground anchor of each\n"
@@ -52,13 +51,7 @@ void usage_orbit(FILE *f)
             "direction as eigenvector (the time shift along the cycle): it is the\n"
             "trivial one, marked and left out of max_modulus.\n"
             "\n"
-            "  --strides P         strides a period, 1 or 2: 2 for a period-2 gallop,\n"
-            "                      whose long and short strides alternate (the section is\n"
-            "                      then at every second stride, the multipliers are those\n"
-            "                      of the two-stride map; --follow compares each touchdown\n"
-            "                      with the one P before)\n"
-            "  --segments N        shooting segments per stride, 1..32 (default 8; at most\n"
-            "                      32 a period)\n"
+            "  --segments N        shooting segments per stride, 1..32 (default 8)\n"
             "  --tol X             residual tolerance, state units (m, rad, m/s, rad/s, s;\n"
             "                      default 1e-8)\n"
             "  --accuracy A        integrator accuracy of the final stage (default 1e-10;\n"
@@ -95,7 +88,7 @@ typedef struct orbit_args {
     const char *write_start;
     const char *sets[MAX_SETS];
     int n_sets;
-    int strides, segments, max_iter, follow;
+    int segments, max_iter, follow;
     double tol, accuracy, coarse_accuracy, transient, fd_step;
     int json, verbose, help;
 } orbit_args;
@@ -112,7 +105,6 @@ static int bad_usage(const char *fmt, const char *what)
 static void default_args(orbit_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->strides = 1;
     a->segments = 8;
     a->max_iter = 10;
     a->tol = 1e-8;
@@ -141,11 +133,6 @@ static int parse_args(int argc, char **argv, orbit_args *a)
             a->json = 1;
         } else if (strcmp(arg, "--verbose") == 0) {
             a->verbose = 1;
-        } else if (cli_option_value(argc, argv, &i, "--strides", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a number", arg);
-            if (!cli_integer(v, 1, 2, &a->strides))
-                return bad_usage("--strides: '%s' is not 1 or 2", v);
         } else if (cli_option_value(argc, argv, &i, "--segments", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
@@ -204,8 +191,6 @@ static int parse_args(int argc, char **argv, orbit_args *a)
         return bad_usage("%s", "no gait file given");
     if (a->follow && a->write_start)
         return bad_usage("%s", "--follow runs no shooting: it cannot --write-start");
-    if (a->segments * a->strides > MAX_CUTS)
-        return bad_usage("%s", "--segments x --strides is more than 32");
     return HORSE_EXIT_OK;
 }
 
@@ -433,20 +418,15 @@ static int reference(const orbit_args *a, horse_sim *fast, orbit_ctx *c, double 
         return sim_failure("the reference pass", st, &r);
     static event_log ev;
     ev.n = 0;
-    e = td1;
-    for (int p = 0; p < a->strides; p++) {
-        horse_state from = e;
-        st = horse_sim_advance(c->sim, &from, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e,
-                               log_event, &ev, &r);
-        if (st == HORSE_COMPLETED) {
-            fprintf(stderr, "horse orbit: no further hind1 touchdown within %g s: not a gallop\n",
-                    STRIDE_LIMIT);
-            return HORSE_EXIT_FAILURE;
-        }
-        if (st != HORSE_STOPPED)
-            return sim_failure("the reference pass", st, &r);
+    st = horse_sim_advance(c->sim, &td1, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e,
+                           log_event, &ev, &r);
+    if (st == HORSE_COMPLETED) {
+        fprintf(stderr, "horse orbit: no second hind1 touchdown within %g s: not a gallop\n",
+                STRIDE_LIMIT);
+        return HORSE_EXIT_FAILURE;
     }
-    /* "stride" is the whole period: a->strides strides. */
+    if (st != HORSE_STOPPED)
+        return sim_failure("the reference pass", st, &r);
     double t_td2 = e.t, stride = e.t - td1.t;
     double t_ret = -1;           /* hind1's last retraction start before t_td2 */
     for (int k = 0; k < ev.n; k++)
@@ -536,9 +516,8 @@ static int reference(const orbit_args *a, horse_sim *fast, orbit_ctx *c, double 
     }
     char why[160];
     if (!same_mode(&c->tmpl[0], &cur, why, sizeof why)) {
-        fprintf(stderr, "horse orbit: %d stride(s) after the section the discrete state differs "
-                        "(%s): not a period-%d gallop here%s\n", a->strides, why, a->strides,
-                a->strides == 1 ? " (a period-2 gallop: --strides 2)" : "");
+        fprintf(stderr, "horse orbit: one stride after the section the discrete state differs "
+                        "(%s): not a period-1 gallop here\n", why);
         return HORSE_EXIT_FAILURE;
     }
     *period = stride;
@@ -553,12 +532,10 @@ static int follow(const orbit_args *a, horse_sim *sim)
     horse_state s, e;
     horse_result r;
     horse_sim_initial_state(sim, &s);
-    /* The last P touchdown states: each is compared with the one P before. */
-    const int p = a->strides;
-    double prev[2][SHOOT_MAX_DIM], cur[SHOOT_MAX_DIM];
-    double drift[1001], t_td[1002 + 2];
-    int n_prev[2] = { 0, 0 };
-    for (int k = 0; k < a->follow + p; k++) {
+    double prev[SHOOT_MAX_DIM], cur[SHOOT_MAX_DIM];
+    double drift[1001], t_td[1002];
+    int n_prev = 0;
+    for (int k = 0; k <= a->follow; k++) {
         if (interrupt_signal()) {
             fprintf(stderr, "horse orbit: interrupted\n");
             return 128 + interrupt_signal();
@@ -574,19 +551,19 @@ static int follow(const orbit_args *a, horse_sim *sim)
             return sim_failure("--follow", st, &r);
         int n = pack(&e, cur);
         t_td[k] = e.t;
-        if (k >= p) {
-            if (n != n_prev[k % p]) {
+        if (k > 0) {
+            if (n != n_prev) {
                 fprintf(stderr, "horse orbit: touchdown %d has another discrete state than the "
-                                "one %d before\n", k, p);
+                                "one before\n", k);
                 return HORSE_EXIT_FAILURE;
             }
             double d = 0;
             for (int i = 0; i < n; i++)
-                d = fmax(d, fabs(cur[i] - prev[k % p][i]));
-            drift[k - p] = d;
+                d = fmax(d, fabs(cur[i] - prev[i]));
+            drift[k - 1] = d;
         }
-        memcpy(prev[k % p], cur, sizeof cur);
-        n_prev[k % p] = n;
+        memcpy(prev, cur, sizeof cur);
+        n_prev = n;
         s = e;
     }
     int n = a->follow;
@@ -618,10 +595,10 @@ static int follow(const orbit_args *a, horse_sim *sim)
         cli_json_string(stdout, a->gait);
         printf(", \"accuracy\": ");
         cli_json_number(stdout, a->accuracy);
-        printf(", \"strides\": %d, \"cycles\": [", p);
+        printf(", \"cycles\": [");
         for (int k = 0; k < n; k++) {
             printf("%s{\"cycle\": %d, \"t_touchdown\": %.12g, \"duration\": %.12g, \"drift\": ",
-                   k ? ", " : "", k + 1, t_td[k + p], t_td[k + p] - t_td[k + p - 1]);
+                   k ? ", " : "", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k]);
             cli_json_number(stdout, drift[k]);
             printf("}");
         }
@@ -635,7 +612,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
                t_td[0], a->accuracy);
         printf("cycle  t_touchdown_s   duration_s     drift\n");
         for (int k = 0; k < n; k++)
-            printf("%5d  %13.9f  %11.9f  %.3e\n", k + 1, t_td[k + p], t_td[k + p] - t_td[k + p - 1],
+            printf("%5d  %13.9f  %11.9f  %.3e\n", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k],
                    drift[k]);
         printf("max drift %.3e; mean decay per cycle %.6f (least-squares slope of ln drift)\n",
                max_drift, decay);
@@ -659,8 +636,7 @@ static void print_result(const orbit_args *a, const orbit_ctx *c, const shoot_re
         cli_json_number(stdout, a->tol);
         printf(", \"period\": %.12g, \"mean_speed\": ", r->period);
         cli_json_number(stdout, speed);
-        printf(", \"strides\": %d, \"dimension\": %d, \"segments\": %d, \"cuts\": [", a->strides,
-               r->n, c->m);
+        printf(", \"dimension\": %d, \"segments\": %d, \"cuts\": [", r->n, c->m);
         for (int k = 0; k <= c->m; k++)
             printf("%s%.6g", k ? ", " : "", c->cut[k]);
         printf("], \"segment_dimensions\": [");
@@ -687,8 +663,7 @@ static void print_result(const orbit_args *a, const orbit_ctx *c, const shoot_re
     printf("%s: periodic orbit by multiple shooting\n", a->gait);
     printf("  residual %.3e (tolerance %.1e; state units m, rad, m/s, rad/s, s), phase %.1e\n",
            r->residual, a->tol, r->phase_residual);
-    printf("  period %.9f s (%d stride%s), mean speed %.6f m/s\n", r->period, a->strides,
-           a->strides == 1 ? "" : "s", speed);
+    printf("  period %.9f s, mean speed %.6f m/s\n", r->period, speed);
     printf("  %d segments, state dimension %d at the section (hind1 foot %.3f mm above the\n"
            "  ground, %.1f ms before touchdown on the reference pass)\n",
            c->m, r->n, 1e3 * c->section_height, 1e3 * delta);
@@ -796,7 +771,7 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
         goto done;
     }
     memset(c, 0, sizeof *c);
-    c->m = a->segments * a->strides;
+    c->m = a->segments;
     c->sim = sim_coarse;
     rc = reference(a, sim_fast, c, x, &period, &sol->delta);
     if (rc != HORSE_EXIT_OK)

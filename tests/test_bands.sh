@@ -67,10 +67,11 @@ set -u
 # Bands whose failure is a known difference of this reproduction, with its likely
 # cause. Keep in step with the list of differences in paper/reproduction.tex.
 declare -A KNOWN=(
-    [gait_table]="the search found no gait at 6.8 m/s and above that passes horse check: the best candidates at 6.8 and 7.2 m/s (experiments/gaits/unstable/) gallop but grow a period-2 oscillation in which hind1 lands before its retraction on alternate strides"
-    [onset_hind1]="hind1 starts retracting at 88-94 % of the aerial time at 5.2-6.4 m/s, later than the horse's 80 %, and at 5.0 m/s at 97 %, just outside the band: there the gait, whose search also settled the fixed parameters, retracts hind1 only about 5 ms before it lands (the search rewards margins up to 20 ms)"
+    [gait_table]="no gait yet at 7.8 m/s: with the first searches' fore-angle range [-0.3, 0.9] rad no gait at 6.8 m/s or above passed (the candidates in experiments/gaits/unstable/ grow a period-2 oscillation in which hind1 lands before its retraction on alternate strides); with fore angles up to 1.3 rad and 30 s evaluations 6.8, 7.2 and 7.4 m/s pass, 7.8 m/s is searched last"
+    [onset_hind1]="hind1 starts retracting at 88-94 % of the aerial time at 5.2-7.4 m/s, later than the horse's 80 %, and at 5.0 m/s at 97 %, just outside the band: there the gait, whose search also settled the fixed parameters, retracts hind1 only about 5 ms before it lands (the search rewards margins up to 20 ms)"
     [onset_hind2]="hind2 starts retracting when hind1 passes the perpendicular to the rump (the paper's trigger), which comes at about 40 % of the time between the hind footfalls, not the horse's 60 %: our hind1 reaches the perpendicular early in its stance"
     [onset_fore1]="fore1 starts 37 ms after hind1 (the paper's delay) and hind1 starts only 10-20 ms before it lands, so fore1 starts about 20 ms after hind1's footfall, 20-40 % into the hind1-fore1 interval; the paper's own delays give the same unless hind1 retracts more than 60 ms before it lands"
+    [onset_fore2]="fore2 starts retracting when fore1 passes the perpendicular to the body (the paper's trigger); as a fraction of the time between the fore footfalls that comes earlier with speed, 75 % at 5.0 m/s to 58-59 % at 6.0-6.4 m/s, and at 6.8-7.4 m/s, whose fore2 aerial targets (0.99-1.08 rad, the widened range) put the fore2 foot further forward so that it lands later, at 45-49 %, below the band"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at most speeds: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
