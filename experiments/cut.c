@@ -1,7 +1,7 @@
 /* `horse cut`: the largest ground-stiffness cut a gait survives (the
- * paper's section 2.4.4: 20 % and more at every speed), by bisection; with
- * --disturbance, the largest push, pull or step down instead (issue 5's
- * robustness maps). */
+ * paper's section 2.4.4: 20 % and more at every speed), by a scan and a
+ * bisection; with --disturbance, the largest push, pull or step down
+ * instead (issue 5's robustness maps). */
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
@@ -320,7 +320,7 @@ static const char *why(const trial *t)
 }
 
 /* The largest disturbance survived, by one criterion. */
-static int bisect(const cut_args *a, const horse_config *cfg, gait_result *g, int c, char *err,
+static int largest_survived(const cut_args *a, const horse_config *cfg, gait_result *g, int c, char *err,
                   size_t errlen)
 {
     crit_result *r = &g->crit[c];
@@ -395,7 +395,7 @@ static int assess(const cut_args *a, const char *gait, gait_result *g, char *err
     g->speed = cfg.gait.speed;
     g->k_ground = cfg.ground.k_z;
     for (int c = N_CRIT - 1; c >= 0; c--)
-        if ((rc = bisect(a, &cfg, g, c, err, errlen)))
+        if ((rc = largest_survived(a, &cfg, g, c, err, errlen)))
             return rc;
     return 0;
 }

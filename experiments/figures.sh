@@ -126,13 +126,13 @@ stem() {
     echo "${b%.ini}"
 }
 
-# Longest first: the cut bisections, then Fig. 7, then the single runs.
+# Longest first: the cut searches, then Fig. 7, then the single runs.
 for g in "${GAITS[@]}"; do
     s=$(stem "$g")
     add_job "cut $s" "$DATA/cut/$s.csv" "$g $HORSE" \
         "$HORSE cut $g --out $DATA/cut/$s.csv"
 done
-# The robustness map (issue 5): the same bisection for a push, a pull and a step down.
+# The robustness map (issue 5): the same search for a push, a pull and a step down.
 ROBUST_KINDS="push pull step"
 if [ $DATA_ONLY = 0 ]; then
     for g in "${GAITS[@]}"; do

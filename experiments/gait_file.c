@@ -143,7 +143,7 @@ static const gait_param table[] = {
     DBL("ground", "c_z", ground.c_z, 0, 1e7, "N s/m", "vertical ground damping per foot"),
     POS("ground", "k_x", ground.k_x, 1e9, "N/m", "horizontal ground stiffness per foot (anchored at touchdown)"),
     DBL("ground", "c_x", ground.c_x, 0, 1e7, "N s/m", "horizontal ground damping per foot"),
-    DBL("ground", "change_time", ground.change_time, -1, 1e6, "s", "stiffness changes at the first all-feet-up moment after this; < 0: never"),
+    DBL("ground", "change_time", ground.change_time, -1, 1e6, "s", "the change (k_after, push_vx, step_down) at the first all-feet-up moment after this; < 0: never"),
     POS("ground", "k_after", ground.k_after, 1e9, "N/m", "k_z and k_x after the change"),
     DBL("ground", "push_vx", ground.push_vx, -10, 10, "m/s", "forward velocity added to the whole horse at the change (a push; < 0 backward)"),
     DBL("ground", "step_down", ground.step_down, 0, 1, "m", "the ground falls by this at the change (a step down crossed in the air)"),

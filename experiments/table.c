@@ -184,6 +184,16 @@ static void cell_text(table *t, int col, const char *s)
     snprintf(t->cells[t->n_rows][col], sizeof t->cells[0][0], "%s", s);
 }
 
+/* The column heads: CSV names and LaTeX heads, n of each. */
+static void set_heads(table *t, const char *const *csv, const char *const *tex, int n)
+{
+    t->n_cols = n;
+    for (int c = 0; c < n; c++) {
+        t->csv_head[c] = csv[c];
+        t->tex_head[c] = tex[c];
+    }
+}
+
 static void tex_escape(FILE *f, const char *s)
 {
     for (; *s; s++) {
@@ -322,11 +332,7 @@ static int table_cost(const char *dir, const gait_data *d, int n, int argc, char
     const char *th[] = { "$U$ (m/s)", "$u$ (m/s)", "$t_c$ (s)", "Table 1", "$C_o$ used",
                          "CoT", "horse CoT", "$C_o$ fit", "Table 2", "band low", "band high",
                          "in band" };
-    t.n_cols = 12;
-    for (int c = 0; c < t.n_cols; c++) {
-        t.csv_head[c] = ch[c];
-        t.tex_head[c] = th[c];
-    }
+    set_heads(&t, ch, th, 12);
     for (int g = 0; g < n; g++) {
         double u = sw(&d[g], "mean_speed_m_s"), fit = sw(&d[g], "co_match_horse_j_per_n");
         double lo, hi, t2;
@@ -370,11 +376,7 @@ static int table_mechanics(const char *dir, const gait_data *d, int n, int argc,
     const char *th[] = { "$U$ (m/s)", "$u$ (m/s)", "clean", "stable", "$f$ (Hz)", "$s/l_0$",
                          "Alexander", "Froude", "$k_{leg}$ (kN/m)", "legs", "$k_{vert}$ (kN/m)",
                          "pen. (cm)", "cut (\\%)", "20\\%", "cut, trends (\\%)" };
-    t.n_cols = 15;
-    for (int c = 0; c < t.n_cols; c++) {
-        t.csv_head[c] = ch[c];
-        t.tex_head[c] = th[c];
-    }
+    set_heads(&t, ch, th, 15);
     for (int g = 0; g < n; g++) {
         cell(&t, 0, "%.1f", sw(&d[g], "speed_m_s"));
         cell(&t, 1, "%.2f", sw(&d[g], "mean_speed_m_s"));
@@ -428,11 +430,7 @@ static int table_ground(const char *dir, const gait_data *d, int n, int argc, ch
     }
     ch[c] = "max_friction";
     th[c++] = "max $\\mu$";
-    t.n_cols = c;
-    for (int k = 0; k < c; k++) {
-        t.csv_head[k] = ch[k];
-        t.tex_head[k] = th[k];
-    }
+    set_heads(&t, ch, th, c);
     for (int g = 0; g < n; g++) {
         cell(&t, 0, "%.1f", sw(&d[g], "speed_m_s"));
         for (int k = 1; k < c; k++)
@@ -467,11 +465,7 @@ static int table_onsets(const char *dir, const gait_data *d, int n, int argc, ch
             th[j + 2 * i] = thb[j + 2 * i];
         }
     }
-    t.n_cols = 9;
-    for (int k = 0; k < t.n_cols; k++) {
-        t.csv_head[k] = ch[k];
-        t.tex_head[k] = th[k];
-    }
+    set_heads(&t, ch, th, 9);
     for (int g = 0; g < n; g++) {
         cell(&t, 0, "%.1f", sw(&d[g], "speed_m_s"));
         for (int i = 0; i < LIMB_COUNT; i++) {
@@ -508,10 +502,8 @@ static int table_params(const char *dir, const gait_data *d, int n, int argc, ch
                 "gait holds the same fixed parameters unless table_gaits says otherwise).";
     t.notes = "paper: Herr & McMahon 2001 [paper]; lit: Herr, Huang & McMahon 2002 Table 1 [lit];\n"
               "shared/reference/facts.md";
-    t.n_cols = 4;
     const char *ch[] = { "parameter", "unit", "paper", "ours" };
-    for (int c = 0; c < 4; c++)
-        t.csv_head[c] = t.tex_head[c] = ch[c];
+    set_heads(&t, ch, ch, 4);
     struct {
         const char *name, *unit, *paper, *section, *key;
         double scale;
@@ -607,11 +599,7 @@ static int table_gaits(const char *dir, const gait_data *d, int n, int argc, cha
                          "other_keys_differing" };
     const char *th[] = { "$U$ (m/s)", "hind1 (deg)", "hind2 (deg)", "fore1 (deg)",
                          "fore2 (deg)", "$V_{hind}$ (m/s)", "$V_{fore}$ (m/s)", "differ" };
-    t.n_cols = 8;
-    for (int c = 0; c < t.n_cols; c++) {
-        t.csv_head[c] = ch[c];
-        t.tex_head[c] = th[c];
-    }
+    set_heads(&t, ch, th, 8);
     for (int g = 0; g < n; g++) {
         const horse_gait *q = &d[g].cfg.gait;
         cell(&t, 0, "%.1f", q->speed);
@@ -625,7 +613,6 @@ static int table_gaits(const char *dir, const gait_data *d, int n, int argc, cha
     return write_table(dir, &t, argc, argv);
 }
 
-/* gaits.csv: the sweep rows with the cut and onset columns beside them. */
 /* The robustness map: what each gait survives, and how fast it forgets. */
 static int table_robustness(const char *dir, const char *results, const gait_data *d, int n,
                             int argc, char **argv)
@@ -651,11 +638,7 @@ static int table_robustness(const char *dir, const char *results, const gait_dat
                          "floquet_max_abs" };
     const char *th[] = { "$U$ (m/s)", "cut (\\%)", "trends", "push (m/s)", "trends",
                          "pull (m/s)", "trends", "step (cm)", "trends", "$|\\mu|_{max}$" };
-    t.n_cols = 10;
-    for (int c = 0; c < t.n_cols; c++) {
-        t.csv_head[c] = ch[c];
-        t.tex_head[c] = th[c];
-    }
+    set_heads(&t, ch, th, 10);
     for (int g = 0; g < n; g++) {
         cell(&t, 0, "%.1f", sw(&d[g], "speed_m_s"));
         cell(&t, 1, "%.0f", 100.0 * csv_number(&d[g].cut, 0, "largest_cut"));
@@ -679,6 +662,7 @@ static int table_robustness(const char *dir, const char *results, const gait_dat
     return write_table(dir, &t, argc, argv);
 }
 
+/* gaits.csv: the sweep rows with the cut and onset columns beside them. */
 static int write_gaits(const char *dir, const gait_data *d, int n, int argc, char **argv)
 {
     static const char *const cut_cols[] = { "baseline_stable", "largest_cut", "first_failed_cut",

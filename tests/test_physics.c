@@ -24,18 +24,27 @@ static int log_sample(const horse_sample *s, void *user)
     return 0;
 }
 
-static int run(const horse_config *c, double t_end, run_log *l, horse_result *r)
+/* One run to t_end with on_sample; -1 if the model cannot be built. */
+static int run_with(const horse_config *c, double t_end, horse_sample_fn on_sample, void *user,
+                    horse_result *r)
 {
     char err[256];
-    memset(l, 0, sizeof *l);
     horse_sim *h = horse_sim_create(c, err, sizeof err);
     if (!h) {
         fprintf(stderr, "create failed: %s\n", err);
+        r->t_end = 0.0;
+        snprintf(r->reason, sizeof r->reason, "create failed: %.140s", err);
         return -1;
     }
-    int status = horse_sim_run(h, t_end, log_sample, NULL, l, r);
+    int status = horse_sim_run(h, t_end, on_sample, NULL, user, r);
     horse_sim_destroy(h);
     return status;
+}
+
+static int run(const horse_config *c, double t_end, run_log *l, horse_result *r)
+{
+    memset(l, 0, sizeof *l);
+    return run_with(c, t_end, log_sample, l, r);
 }
 
 /* Mass and centre of mass of the assembled model against the parameter table. */
@@ -242,11 +251,8 @@ static void test_ground_change(void)
     c.ground.change_time = 1.0;
     c.ground.k_after = 698e3;
     change_log l = {.t_change = -1, .change_time = 1.0};
-    char err[256];
-    horse_sim *h = horse_sim_create(&c, err, sizeof err);
     horse_result r;
-    horse_sim_run(h, 2.0, watch_change, NULL, &l, &r);
-    horse_sim_destroy(h);
+    run_with(&c, 2.0, watch_change, &l, &r);
     CHECK(r.t_end > 1.6, "the run ended at %.3f s: %s", r.t_end, r.reason);
     CHECK(l.t_change >= 1.0 && l.t_change < 1.5, "stiffness changed at %.4f s", l.t_change);
     CHECK(l.airborne_at_change, "the change at %.4f s was not in an aerial phase", l.t_change);
@@ -284,15 +290,9 @@ static int keep_sample(const horse_sample *s, void *user)
 
 static void run_series(const horse_config *c, series *x)
 {
-    char err[256];
     memset(x, 0, sizeof *x);
-    horse_sim *h = horse_sim_create(c, err, sizeof err);
-    CHECK(h != NULL, "%s", err);
-    if (!h)
-        return;
     horse_result r;
-    horse_sim_run(h, 2.0, keep_sample, NULL, x, &r);
-    horse_sim_destroy(h);
+    CHECK(run_with(c, 2.0, keep_sample, x, &r) >= 0, "%s", r.reason);
     CHECK(r.t_end > 1.6, "the run ended at %.3f s: %s", r.t_end, r.reason);
 }
 
