@@ -239,7 +239,8 @@ target_include_directories(horse_shooting PRIVATE ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(horse_shooting PUBLIC
     ${UMFPACK_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} PkgConfig::LAPACKE m)
 horse_warnings(horse_shooting)
-target_sources(horse_experiments PRIVATE experiments/orbit.c)
+target_sources(horse_experiments PRIVATE experiments/orbit.c experiments/stride_map.c
+    experiments/continuation.c)
 target_link_libraries(horse_experiments PUBLIC horse_shooting)
 
 # (a) the solver on flows with a known cycle; (b) each gait of

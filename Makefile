@@ -78,6 +78,16 @@ reference: all
 gaits: all
 	HORSE=$(BUILD)/horse bash experiments/gaits.sh
 
+# The period-1 gallop followed across speed (pseudo-arclength continuation,
+# docs/orbit.md): experiments/continuation/gallop-branch.csv, which make figures
+# plots. About an hour; resumable (rerun it to continue an interrupted branch).
+CONTINUATION_GAITS ?= $(sort $(wildcard experiments/gaits/gallop-*.ini))
+CONTINUATION_BRANCH ?= experiments/continuation/gallop-branch.csv
+.PHONY: continuation
+continuation: all
+	$(BUILD)/horse continue $(CONTINUATION_GAITS) --from 5.2 --to 7.8 --points 40 \
+	    --out $(CONTINUATION_BRANCH) $(if $(wildcard $(CONTINUATION_BRANCH)),--resume)
+
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
 paper-deps:

@@ -37,6 +37,9 @@ void usage_search(FILE *f);
 int cmd_check(int argc, char **argv);
 void usage_check(FILE *f);
 
+int cmd_continue(int argc, char **argv);
+void usage_continue(FILE *f);
+
 /* The figure and table experiments (make figures). */
 int cmd_phases(int argc, char **argv);
 void usage_phases(FILE *f);

@@ -28,7 +28,8 @@
 # FIG_GAIT (the gait of Figs. 2-6) and DISTURB_GAIT (Fig. 7), both by default gallop-6.8,
 # the paper's speed, or the fastest gait below it when 6.8 m/s has none
 # (experiments/figure_gaits.sh), GAIT_DIR (where the gallop-U.ini files are, default
-# experiments/gaits), OUT (default figures/out).
+# experiments/gaits), OUT (default figures/out), BRANCH (the continuation branch that
+# fig_continuation plots, default experiments/continuation/gallop-branch.csv).
 set -uo pipefail
 
 cd "$(dirname "$0")/.." || exit 1
@@ -213,6 +214,15 @@ add_job "fig7" "$OUT/fig7_disturbance.png" "figures/fig7_disturbance.gp $GP_COMM
 add_job "fig8" "$OUT/fig8_stride.png" "figures/fig8_stride.gp $GP_COMMON figures/ref/fig8a_heglund.csv figures/ref/fig8a_wickler.csv figures/ref/fig8b_alexander.csv figures/ref/paper_model.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig8_stride.gp $OUT/fig8_stride.pdf)"
 add_job "fig9" "$OUT/fig9_cost.png" "figures/fig9_cost.gp $GP_COMMON figures/ref/fig9_horse_cost.csv figures/ref/table1_co.csv figures/ref/table2_co.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig9_cost.gp $OUT/fig9_cost.pdf)"
 add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv" "$(gp_cmd figures/fig_robustness.gp $OUT/fig_robustness.pdf)"
+# The continuation branch is committed data (make continuation, about an hour): the
+# figure only plots it.
+BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
+if [ -f "$BRANCH" ]; then
+    add_job "fig continuation" "$OUT/fig_continuation.png" "figures/fig_continuation.gp $GP_COMMON $BRANCH" \
+        "gnuplot -e \"out='$OUT'; branch='$BRANCH'\" figures/fig_continuation.gp && pdf_date $OUT/fig_continuation.pdf"
+else
+    echo "figures: note: $BRANCH does not exist (make continuation): no fig_continuation" >&2
+fi
 prec_inputs="figures/fig_precision.gp $GP_COMMON"
 for s in $PRECISION_GAITS; do prec_inputs+=" $DATA/precision/$s.csv"; done
 add_job "fig precision" "$OUT/fig_precision.png" "$prec_inputs" "gnuplot -e \"data='$DATA'; out='$OUT'; precision_gaits='$PRECISION_GAITS'\" figures/fig_precision.gp && pdf_date $OUT/fig_precision.pdf"

@@ -18,6 +18,7 @@ static const horse_command commands[] = {
     { "cut", "largest ground-stiffness cut a gait survives, by bisection (tables)", cmd_cut, usage_cut },
     { "table", "collect the sweep, cut and phases rows into the CSV and LaTeX tables", cmd_table, usage_table },
     { "orbit", "exact limit cycle by multiple shooting, its Floquet multipliers, a start on it", cmd_orbit, usage_orbit },
+    { "continue", "follow the limit cycle across speed (pseudo-arclength), its multipliers", cmd_continue, usage_continue },
     { "precision", "work-precision study: error of each integrator and accuracy against a converged run", cmd_precision, usage_precision },
     { "regress", "write or check tests/reference/results.csv (numerical regression of the gaits)", cmd_regress, usage_regress },
 };

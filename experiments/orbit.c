@@ -15,13 +15,10 @@
 #include "interrupt.h"
 #include "orbit.h"
 #include "shooting.h"
+#include "stride_map.h"
 
 #define MAX_SETS 256
-#define MAX_CUTS 32
-#define MAX_EVENTS 4096
-#define CUT_MARGIN 1.5e-3        /* s, least distance of a cut from any event of the reference pass */
-#define SECTION_MARGIN 0.5e-3    /* s, the same for the section */
-#define STRIDE_LIMIT 2.0         /* s, a stride longer than this is no gallop */
+#define MAX_CUTS STRIDE_MAP_MAX_CUTS
 
 void usage_orbit(FILE *f)
 {
@@ -194,338 +191,14 @@ static int parse_args(int argc, char **argv, orbit_args *a)
     return HORSE_EXIT_OK;
 }
 
-/* ------------------------------------------------- the hybrid state vector */
+/* ------------------------------------------------------------ --follow */
 
-/* Pack the state that decides the future into v, relative to the state's own
- * time and forward position: q without x, u, then per foot in contact its
- * anchor relative to the back pin, per armed clock its time to fire, per
- * stance foot in its lift-off debounce the time since it left the ground.
- * Returns the dimension (it depends on the discrete state). */
-static int pack(const horse_state *s, double *v)
+static int follow_failure(int status, const horse_result *r)
 {
-    int n = 0;
-    for (int i = 0; i < HORSE_NQ; i++)
-        if (i != HQ_X)
-            v[n++] = s->q[i];
-    for (int i = 0; i < HORSE_NQ; i++)
-        v[n++] = s->u[i];
-    for (int l = 0; l < LIMB_COUNT; l++)
-        if (s->contact[l])
-            v[n++] = s->anchor_x[l] - s->q[HQ_X];
-    if (s->ctrl.hind1_clock_armed)
-        v[n++] = s->ctrl.hind1_clock_time - s->t;
-    if (s->ctrl.fore1_clock_armed)
-        v[n++] = s->ctrl.fore1_clock_time - s->t;
-    for (int l = 0; l < LIMB_COUNT; l++)
-        if (s->ctrl.phase[l] == PHASE_STANCE && s->ctrl.t_off[l] >= 0.0)
-            v[n++] = s->t - s->ctrl.t_off[l];
-    return n;
-}
-
-/* Shift a state to t = origin and x = 0 (every absolute time and position
- * with it). */
-static void normalize(horse_state *s, double origin)
-{
-    double dt = origin - s->t, x = s->q[HQ_X];
-    s->t = origin;
-    s->q[HQ_X] = 0.0;
-    for (int l = 0; l < LIMB_COUNT; l++) {
-        s->anchor_x[l] -= x;
-        if (s->ctrl.t_off[l] >= 0.0)
-            s->ctrl.t_off[l] += dt;
-        if (s->ctrl.n_retract[l] > 0)
-            s->ctrl.t_retract[l] += dt;
-    }
-    if (s->ctrl.hind1_clock_armed)
-        s->ctrl.hind1_clock_time += dt;
-    if (s->ctrl.fore1_clock_armed)
-        s->ctrl.fore1_clock_time += dt;
-}
-
-/* The inverse of pack on a normalized template: the discrete state is the
- * template's, the continuous values v's, at the template's time and x = 0. */
-static void unpack(const horse_state *tmpl, const double *v, horse_state *s)
-{
-    *s = *tmpl;
-    double t0 = tmpl->t;
-    s->q[HQ_X] = 0.0;
-    int n = 0;
-    for (int i = 0; i < HORSE_NQ; i++)
-        if (i != HQ_X)
-            s->q[i] = v[n++];
-    for (int i = 0; i < HORSE_NQ; i++)
-        s->u[i] = v[n++];
-    for (int l = 0; l < LIMB_COUNT; l++)
-        if (s->contact[l])
-            s->anchor_x[l] = v[n++];
-    if (s->ctrl.hind1_clock_armed)
-        s->ctrl.hind1_clock_time = t0 + v[n++];
-    if (s->ctrl.fore1_clock_armed)
-        s->ctrl.fore1_clock_time = t0 + v[n++];
-    for (int l = 0; l < LIMB_COUNT; l++)
-        if (s->ctrl.phase[l] == PHASE_STANCE && s->ctrl.t_off[l] >= 0.0)
-            s->ctrl.t_off[l] = t0 - v[n++];
-}
-
-/* Same discrete state: the modes that select the vector field and the layout. */
-static int same_mode(const horse_state *a, const horse_state *b, char *why, size_t n)
-{
-    for (int l = 0; l < LIMB_COUNT; l++) {
-        const char *name = control_limb_name(l);
-        if (a->ctrl.phase[l] != b->ctrl.phase[l]) {
-            snprintf(why, n, "%s is in %s, not %s", name, control_phase_name(b->ctrl.phase[l]),
-                     control_phase_name(a->ctrl.phase[l]));
-            return 0;
-        }
-        if (a->contact[l] != b->contact[l]) {
-            snprintf(why, n, "the %s foot is %s the ground", name,
-                     b->contact[l] ? "in" : "out of");
-            return 0;
-        }
-        if ((a->ctrl.t_off[l] >= 0.0) != (b->ctrl.t_off[l] >= 0.0)) {
-            snprintf(why, n, "the %s lift-off debounce is %s", name,
-                     b->ctrl.t_off[l] >= 0.0 ? "running" : "not running");
-            return 0;
-        }
-    }
-    if (a->ctrl.hind1_extended != b->ctrl.hind1_extended ||
-        a->ctrl.hind1_clock_armed != b->ctrl.hind1_clock_armed ||
-        a->ctrl.fore1_clock_armed != b->ctrl.fore1_clock_armed ||
-        a->ctrl.hind2_trigger_armed != b->ctrl.hind2_trigger_armed ||
-        a->ctrl.fore2_trigger_armed != b->ctrl.fore2_trigger_armed ||
-        a->ground_stage != b->ground_stage) {
-        snprintf(why, n, "a controller clock, trigger or flag differs");
-        return 0;
-    }
-    return 1;
-}
-
-/* The templates (and so every segment) start at the time origin T0 > 0
- * rather than 0, so that a debouncing foot's t_off = T0 - elapsed stays >= 0
- * (t_off < 0 means "in the ground" to the controller). The flow is
- * autonomous: T0 changes nothing but the clock readings. */
-#define T0 1.0
-
-/* ------------------------------------------------------------ the problem */
-
-typedef struct orbit_ctx {
-    horse_sim *sim;              /* the stage's integrator accuracy */
-    int m;
-    horse_state tmpl[MAX_CUTS];  /* normalized discrete state at each cut */
-    int dim[MAX_CUTS];
-    double cut[MAX_CUTS + 1];
-    double section_height;       /* m, hind1 foot height on the section */
-} orbit_ctx;
-
-static int flow(void *user, int seg, const double *x, double tau, double *y, char *msg,
-                size_t n)
-{
-    orbit_ctx *c = user;
-    if (interrupt_signal()) {
-        snprintf(msg, n, "interrupted");
-        return 1;
-    }
-    horse_state s, e;
-    horse_result r;
-    unpack(&c->tmpl[seg], x, &s);
-    int st = horse_sim_advance(c->sim, &s, tau, HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
-    if (st != HORSE_COMPLETED) {
-        snprintf(msg, n, "segment %d: %s: %s", seg, horse_status_name(st), r.reason);
-        return 1;
-    }
-    int next = (seg + 1) % c->m;
-    char why[160];
-    if (!same_mode(&c->tmpl[next], &e, why, sizeof why)) {
-        snprintf(msg, n, "segment %d ends in another discrete state than the reference pass (%s)",
-                 seg, why);
-        return 1;
-    }
-    pack(&e, y);
-    return 0;
-}
-
-static double phase(void *user, const double *x0)
-{
-    orbit_ctx *c = user;
-    horse_state s;
-    horse_sample smp;
-    unpack(&c->tmpl[0], x0, &s);
-    horse_sim_describe(c->sim, &s, &smp);
-    return smp.foot_z[LIMB_HIND1] - c->section_height;
-}
-
-/* ------------------------------------------------------- reference pass */
-
-typedef struct event_log {
-    double t[MAX_EVENTS];
-    int kind[MAX_EVENTS], limb[MAX_EVENTS];
-    int n;
-} event_log;
-
-static void log_event(int kind, int limb, double t, void *user)
-{
-    event_log *e = user;
-    if (e->n < MAX_EVENTS) {
-        e->t[e->n] = t;
-        e->kind[e->n] = kind;
-        e->limb[e->n] = limb;
-        e->n++;
-    }
-}
-
-static double nearest_event(const event_log *e, double t)
-{
-    double d = INFINITY;
-    for (int i = 0; i < e->n; i++)
-        d = fmin(d, fabs(e->t[i] - t));
-    return d;
-}
-
-/* Map a simulation status to an exit status, with a message. */
-static int sim_failure(const char *what, int status, const horse_result *r)
-{
-    fprintf(stderr, "horse orbit: %s: %s (%s at t = %.4f s)\n", what, r->reason,
+    fprintf(stderr, "horse orbit: --follow: %s (%s at t = %.4f s)\n", r->reason,
             horse_status_name(status), r->t_end);
     return status == HORSE_FELL ? HORSE_EXIT_FELL : HORSE_EXIT_FAILURE;
 }
-
-/* From the gait's start: the transient (at the gait's own accuracy), then
- * two hind1 touchdowns at the coarse accuracy; the section a few ms before
- * hind1 starts retracting for the second (so a run from the section sees
- * the whole stride, retraction included); cuts placed away from events; the
- * templates and the guess. */
-static int reference(const orbit_args *a, horse_sim *fast, orbit_ctx *c, double *x,
-                     double *period, double *delta_out)
-{
-    horse_state s, e, td1;
-    horse_result r;
-    int st;
-    horse_sim_initial_state(fast, &s);
-    if (a->transient > 0) {
-        st = horse_sim_advance(fast, &s, a->transient, HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
-        if (st != HORSE_COMPLETED)
-            return sim_failure("the transient", st, &r);
-        s = e;
-    }
-    st = horse_sim_advance(c->sim, &s, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &td1, NULL,
-                           NULL, &r);
-    if (st == HORSE_COMPLETED) {
-        fprintf(stderr, "horse orbit: no hind1 touchdown within %g s after the transient: "
-                        "not a gallop\n", STRIDE_LIMIT);
-        return HORSE_EXIT_FAILURE;
-    }
-    if (st != HORSE_STOPPED)
-        return sim_failure("the reference pass", st, &r);
-    static event_log ev;
-    ev.n = 0;
-    st = horse_sim_advance(c->sim, &td1, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e,
-                           log_event, &ev, &r);
-    if (st == HORSE_COMPLETED) {
-        fprintf(stderr, "horse orbit: no second hind1 touchdown within %g s: not a gallop\n",
-                STRIDE_LIMIT);
-        return HORSE_EXIT_FAILURE;
-    }
-    if (st != HORSE_STOPPED)
-        return sim_failure("the reference pass", st, &r);
-    double t_td2 = e.t, stride = e.t - td1.t;
-    double t_ret = -1;           /* hind1's last retraction start before t_td2 */
-    for (int k = 0; k < ev.n; k++)
-        if (ev.kind[k] == HORSE_EV_RETRACT && ev.limb[k] == LIMB_HIND1)
-            t_ret = ev.t[k];
-    if (t_ret < 0) {
-        fprintf(stderr, "horse orbit: hind1 did not retract before its touchdown at t = %.4f s: "
-                        "not a clean gallop stride\n", t_td2);
-        return HORSE_EXIT_FAILURE;
-    }
-
-    /* The section: a few ms before that retraction, clear of events. */
-    const double leads[] = {3e-3, 2e-3, 4e-3, 5e-3, 6e-3, 8e-3, 1.5e-3, 10e-3, 12e-3, 15e-3};
-    double delta = -1;
-    for (size_t i = 0; i < sizeof leads / sizeof leads[0]; i++) {
-        double ts = t_ret - leads[i];
-        int clear = 1;
-        for (int k = 0; k < ev.n; k++)
-            if (fabs(ev.t[k] - ts) < SECTION_MARGIN)
-                clear = 0;
-        if (clear) {
-            delta = t_td2 - ts;
-            break;
-        }
-    }
-    if (delta < 0) {
-        fprintf(stderr, "horse orbit: no event-free section within 15 ms before hind1 "
-                        "retracts at t = %.4f s\n", t_ret);
-        return HORSE_EXIT_FAILURE;
-    }
-    horse_state sec;
-    st = horse_sim_advance(c->sim, &td1, stride - delta, HORSE_UNTIL_TIME, &sec, NULL, NULL, &r);
-    if (st != HORSE_COMPLETED)
-        return sim_failure("the reference pass", st, &r);
-    horse_sample smp;
-    horse_sim_describe(c->sim, &sec, &smp);
-    c->section_height = smp.foot_z[LIMB_HIND1];
-    if (!(c->section_height > 0)) {
-        fprintf(stderr, "horse orbit: the hind1 foot is not above the ground %g s before its "
-                        "touchdown\n", delta);
-        return HORSE_EXIT_FAILURE;
-    }
-
-    /* One period from the section with its events, for the cuts. */
-    ev.n = 0;
-    st = horse_sim_advance(c->sim, &sec, stride, HORSE_UNTIL_TIME, &e, log_event, &ev, &r);
-    if (st != HORSE_COMPLETED)
-        return sim_failure("the reference pass", st, &r);
-    c->cut[0] = 0.0;
-    c->cut[c->m] = 1.0;
-    double half = 0.5 * stride / c->m;
-    for (int k = 1; k < c->m; k++) {
-        double nominal = sec.t + stride * k / c->m, best = nominal, best_d = -1;
-        /* Outward from the nominal cut in 0.1 ms steps: the first clear time,
-         * else the clearest. */
-        for (int j = 0; j * 1e-4 < half; j++) {
-            for (int sgn = -1; sgn <= 1; sgn += 2) {
-                double t = nominal + sgn * j * 1e-4, d = nearest_event(&ev, t);
-                if (d > best_d) {
-                    best_d = d;
-                    best = t;
-                }
-            }
-            if (best_d >= CUT_MARGIN)
-                break;
-        }
-        c->cut[k] = (best - sec.t) / stride;
-    }
-    /* The templates and the guess: the reference pass through the cuts. */
-    horse_state cur = sec;
-    int off = 0;
-    for (int k = 0; k < c->m; k++) {
-        c->tmpl[k] = cur;
-        normalize(&c->tmpl[k], T0);
-        c->dim[k] = pack(&cur, x + off);
-        if (c->dim[k] > SHOOT_MAX_DIM) {
-            fprintf(stderr, "horse orbit: state dimension %d exceeds %d\n", c->dim[k],
-                    SHOOT_MAX_DIM);
-            return HORSE_EXIT_FAILURE;
-        }
-        off += c->dim[k];
-        st = horse_sim_advance(c->sim, &cur, (c->cut[k + 1] - c->cut[k]) * stride,
-                               HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
-        if (st != HORSE_COMPLETED)
-            return sim_failure("the reference pass", st, &r);
-        cur = e;
-    }
-    char why[160];
-    if (!same_mode(&c->tmpl[0], &cur, why, sizeof why)) {
-        fprintf(stderr, "horse orbit: one stride after the section the discrete state differs "
-                        "(%s): not a period-1 gallop here\n", why);
-        return HORSE_EXIT_FAILURE;
-    }
-    *period = stride;
-    *delta_out = delta;
-    return HORSE_EXIT_OK;
-}
-
-/* ------------------------------------------------------------ --follow */
 
 static int follow(const orbit_args *a, horse_sim *sim)
 {
@@ -548,8 +221,8 @@ static int follow(const orbit_args *a, horse_sim *sim)
             return HORSE_EXIT_FAILURE;
         }
         if (st != HORSE_STOPPED)
-            return sim_failure("--follow", st, &r);
-        int n = pack(&e, cur);
+            return follow_failure(st, &r);
+        int n = stride_map_pack(&e, cur);
         t_td[k] = e.t;
         if (k > 0) {
             if (n != n_prev) {
@@ -622,7 +295,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
 
 /* ------------------------------------------------------------ output */
 
-static void print_result(const orbit_args *a, const orbit_ctx *c, const shoot_result *r,
+static void print_result(const orbit_args *a, const stride_map *c, const shoot_result *r,
                          double delta, int coarse_steps, double speed)
 {
     if (a->json) {
@@ -685,13 +358,13 @@ static void print_result(const orbit_args *a, const orbit_ctx *c, const shoot_re
            r->max_modulus < 1.0 ? "stable" : "NOT stable");
 }
 
-static int write_start(const orbit_args *a, const horse_config *cfg, const orbit_ctx *c,
+static int write_start(const orbit_args *a, const horse_config *cfg, const stride_map *c,
                        const double *x0, const shoot_result *r, int argc, char **argv)
 {
     horse_config out = *cfg;
     horse_state s;
-    unpack(&c->tmpl[0], x0, &s);
-    normalize(&s, 0.0);
+    stride_map_unpack(&c->tmpl[0], x0, &s);
+    stride_map_normalize(&s, 0.0);
     for (int l = 0; l < LIMB_COUNT; l++)
         if (s.ctrl.phase[l] == PHASE_STANCE && c->tmpl[0].ctrl.t_off[l] >= 0.0) {
             /* At t = 0 its t_off would be negative, which means "in the ground". */
@@ -727,7 +400,7 @@ static int write_start(const orbit_args *a, const horse_config *cfg, const orbit
 
 /* A converged orbit: what cmd_orbit prints and writes. */
 typedef struct orbit_solution {
-    orbit_ctx c;
+    stride_map c;
     double x[MAX_CUTS * SHOOT_MAX_DIM];
     shoot_result res;
     double delta;                /* s, section to hind1 touchdown on the reference pass */
@@ -735,17 +408,6 @@ typedef struct orbit_solution {
     int coarse_steps;
 } orbit_solution;
 
-/* The gait at a shooting accuracy: error-controlled Merson, events located
- * to 1 % of the accuracy in time, so their timing error stays below the
- * tolerance. */
-static horse_config at_accuracy(const horse_config *cfg, double accuracy)
-{
-    horse_config c = *cfg;
-    c.sim.integrator = INTEGRATOR_RK_MERSON;
-    c.sim.accuracy = accuracy;
-    c.sim.event_window = accuracy * 1e-2;
-    return c;
-}
 
 /* The reference pass and the two shooting stages; an exit status, with the
  * message printed. */
@@ -753,14 +415,14 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
 {
     /* Three simulators: the gait's own accuracy for the transient, and the
      * two shooting stages. */
-    horse_config fine = at_accuracy(cfg, a->accuracy);
-    horse_config coarse = at_accuracy(cfg, a->coarse_accuracy);
+    horse_config fine = stride_map_at_accuracy(cfg, a->accuracy);
+    horse_config coarse = stride_map_at_accuracy(cfg, a->coarse_accuracy);
     char err[512];
     int rc;
     horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
     horse_sim *sim_coarse = sim_fine ? horse_sim_create(&coarse, err, sizeof err) : NULL;
     horse_sim *sim_fast = sim_coarse ? horse_sim_create(cfg, err, sizeof err) : NULL;
-    orbit_ctx *c = &sol->c;
+    stride_map *c = &sol->c;
     double *x = sol->x;
     shoot_result *res = &sol->res;
     shoot_jacobian *J = NULL;
@@ -773,11 +435,12 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
     memset(c, 0, sizeof *c);
     c->m = a->segments;
     c->sim = sim_coarse;
-    rc = reference(a, sim_fast, c, x, &period, &sol->delta);
+    c->cmd = "horse orbit";
+    rc = stride_map_reference(c, sim_fast, a->transient, x, &period, &sol->delta);
     if (rc != HORSE_EXIT_OK)
         goto done;
 
-    shoot_problem p = {c->m, c->dim, c->cut, flow, phase, c};
+    shoot_problem p = stride_map_problem(c);
     J = shoot_jacobian_new(&p);
     if (!J) {
         fprintf(stderr, "horse orbit: out of memory\n");
@@ -826,7 +489,7 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
     /* Mean speed: the back pin's travel over one period. */
     horse_state s0, e;
     horse_result hr;
-    unpack(&c->tmpl[0], x, &s0);
+    stride_map_unpack(&c->tmpl[0], x, &s0);
     sol->speed = NAN;
     if (horse_sim_advance(sim_fine, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &hr) ==
         HORSE_COMPLETED)
@@ -895,7 +558,7 @@ int cmd_orbit(int argc, char **argv)
     interrupt_install();
 
     if (a.follow) {
-        horse_config fine = at_accuracy(&cfg, a.accuracy);
+        horse_config fine = stride_map_at_accuracy(&cfg, a.accuracy);
         char err[512];
         horse_sim *sim = horse_sim_create(&fine, err, sizeof err);
         if (!sim) {

@@ -27,6 +27,7 @@ struct shoot_jacobian {
     int dim[SHOOT_MAX_SEGMENTS];
     double *a[SHOOT_MAX_SEGMENTS];   /* dPhi_k/dx_k, n_{k+1} x n_k, row-major */
     double *b[SHOOT_MAX_SEGMENTS];   /* dPhi_k/dT, n_{k+1} */
+    double *c[SHOOT_MAX_SEGMENTS];   /* dPhi_k/dlambda, n_{k+1} (continuation only) */
     double grad[SHOOT_MAX_DIM];      /* dg/dx_0 */
     int valid;                       /* has been evaluated somewhere */
 };
@@ -72,7 +73,8 @@ shoot_jacobian *shoot_jacobian_new(const shoot_problem *p)
         int rows = p->dim[next(p, k)];
         j->a[k] = calloc((size_t)rows * (size_t)p->dim[k], sizeof(double));
         j->b[k] = calloc((size_t)rows, sizeof(double));
-        if (!j->a[k] || !j->b[k]) {
+        j->c[k] = calloc((size_t)rows, sizeof(double));
+        if (!j->a[k] || !j->b[k] || !j->c[k]) {
             shoot_jacobian_free(j);
             return NULL;
         }
@@ -87,6 +89,7 @@ void shoot_jacobian_free(shoot_jacobian *j)
     for (int k = 0; k < j->m; k++) {
         free(j->a[k]);
         free(j->b[k]);
+        free(j->c[k]);
     }
     free(j);
 }
@@ -118,15 +121,34 @@ static double duration(const shoot_problem *p, int k, double period)
     return (p->cut[k + 1] - p->cut[k]) * period;
 }
 
-/* Residuals at (x, period): r (total values, r_k at off[next(k)]... stored
- * in segment order: r_k at row offset of x_{k+1}) and g. Also keeps every
- * segment's end state in y (same layout as r). Returns 0 or non-zero with msg. */
-static int residuals(const shoot_problem *p, const double *x, double period, double *y,
-                     double *r, double *g, double *norm, long *flows, char *msg, size_t n)
+/* The arclength condition's residual at (x_0, lambda). */
+static double arc_residual(const shoot_problem *p, const shoot_arclength *arc, const double *x0,
+                           double lambda)
+{
+    int n0 = p->dim[0];
+    double s = arc->a[n0] * (lambda - arc->base[n0]);
+    for (int i = 0; i < n0; i++)
+        s += arc->a[i] * (x0[i] - arc->base[i]);
+    return s - arc->ds;
+}
+
+/* Residuals at (x, period, lambda): r (total values, r_k at off[next(k)]...
+ * stored in segment order: r_k at row offset of x_{k+1}), g, and with arc
+ * the arclength residual *h. Also keeps every segment's end state in y (same
+ * layout as r). Returns 0 or non-zero with msg. */
+static int residuals(const shoot_problem *p, const shoot_arclength *arc, const double *x,
+                     double period, double lambda, double *y, double *r, double *g, double *h,
+                     double *norm, long *flows, char *msg, size_t n)
 {
     int off[SHOOT_MAX_SEGMENTS], total;
     offsets(p, off, &total);
     double worst = 0.0;
+    *h = 0.0;
+    if (arc) {
+        arc->set_param(p->user, lambda);
+        *h = arc_residual(p, arc, x, lambda);
+        worst = fabs(*h);
+    }
     for (int k = 0; k < p->segments; k++) {
         int kn = next(p, k);
         double *yk = y + off[kn];
@@ -148,14 +170,47 @@ static int residuals(const shoot_problem *p, const double *x, double period, dou
     return 0;
 }
 
-/* Finite-difference Jacobian at (x, period); y holds the flows at x. */
-static int jacobian(const shoot_problem *p, const shoot_options *o, shoot_jacobian *J,
-                    const double *x, double period, const double *y, long *flows, char *msg,
-                    size_t n)
+/* dPhi_k/dlambda by central differences; the parameter is left at lambda. */
+static int param_columns(const shoot_problem *p, const shoot_arclength *arc, shoot_jacobian *J,
+                         const double *x, double period, double lambda, long *flows, char *msg,
+                         size_t n)
+{
+    int off[SHOOT_MAX_SEGMENTS], total;
+    offsets(p, off, &total);
+    double yp[SHOOT_MAX_DIM], ym[SHOOT_MAX_DIM];
+    int rc = 0;
+    for (int k = 0; k < p->segments && !rc; k++) {
+        int rows = p->dim[next(p, k)];
+        double tau = duration(p, k, period);
+        char why[200];
+        arc->set_param(p->user, lambda + arc->fd_param);
+        (*flows)++;
+        if (p->flow(p->user, k, x + off[k], tau, yp, why, sizeof why) == 0) {
+            arc->set_param(p->user, lambda - arc->fd_param);
+            (*flows)++;
+            if (p->flow(p->user, k, x + off[k], tau, ym, why, sizeof why) == 0) {
+                for (int i = 0; i < rows; i++)
+                    J->c[k][i] = (yp[i] - ym[i]) / (2.0 * arc->fd_param);
+                continue;
+            }
+        }
+        snprintf(msg, n, "Jacobian, segment %d, parameter perturbed: %s", k, why);
+        rc = 1;
+    }
+    arc->set_param(p->user, lambda);
+    return rc;
+}
+
+/* Finite-difference Jacobian at (x, period, lambda); y holds the flows at x. */
+static int jacobian(const shoot_problem *p, const shoot_options *o, const shoot_arclength *arc,
+                    shoot_jacobian *J, const double *x, double period, double lambda,
+                    const double *y, long *flows, char *msg, size_t n)
 {
     int off[SHOOT_MAX_SEGMENTS], total;
     offsets(p, off, &total);
     double xp[SHOOT_MAX_DIM], yp[SHOOT_MAX_DIM], ym[SHOOT_MAX_DIM];
+    if (arc)
+        arc->set_param(p->user, lambda);
     for (int k = 0; k < p->segments; k++) {
         int nk = p->dim[k], kn = next(p, k), rows = p->dim[kn];
         const double *xk = x + off[k], *y0 = y + off[kn];
@@ -215,23 +270,27 @@ static int jacobian(const shoot_problem *p, const shoot_options *o, shoot_jacobi
         xp[j] = keep;
         J->grad[j] = (gp - gm) / (2.0 * o->fd_step);
     }
+    if (arc && param_columns(p, arc, J, x, period, lambda, flows, msg, n))
+        return 1;
     J->valid = 1;
     return 0;
 }
 
-/* Solve J d = -[r; g] with UMFPACK. d has total + 1 entries (the last is dT). */
-static int newton_direction(const shoot_problem *p, const shoot_jacobian *J, const double *r,
-                            double g, double *d, char *msg, size_t n)
+/* Solve J d = -[r; g; h] with UMFPACK. d has total + 1 entries (the last is
+ * dT), with arc total + 2 (then dlambda). */
+static int newton_direction(const shoot_problem *p, const shoot_arclength *arc,
+                            const shoot_jacobian *J, const double *r, double g, double h,
+                            double *d, char *msg, size_t n)
 {
     int off[SHOOT_MAX_SEGMENTS], total;
     offsets(p, off, &total);
-    int N = total + 1;
+    int N = total + 1 + (arc != NULL);
     size_t nz = 0;
     for (int k = 0; k < p->segments; k++) {
         int rows = p->dim[next(p, k)];
-        nz += (size_t)rows * (size_t)p->dim[k] + 2u * (size_t)rows;
+        nz += (size_t)rows * (size_t)p->dim[k] + 3u * (size_t)rows;
     }
-    nz += (size_t)p->dim[0];
+    nz += 2u * (size_t)p->dim[0] + 1u;
     int *ti = malloc(nz * sizeof *ti), *tj = malloc(nz * sizeof *tj);
     double *tx = malloc(nz * sizeof *tx);
     int *ap = malloc((size_t)(N + 1) * sizeof *ap), *ai = malloc(nz * sizeof *ai);
@@ -252,10 +311,20 @@ static int newton_direction(const shoot_problem *p, const shoot_jacobian *J, con
             }
             ti[e] = row0 + i; tj[e] = off[kn] + i; tx[e] = -1.0; e++;
             ti[e] = row0 + i; tj[e] = total; tx[e] = J->b[k][i]; e++;
+            if (arc) {
+                ti[e] = row0 + i; tj[e] = total + 1; tx[e] = J->c[k][i]; e++;
+            }
         }
     }
     for (int j = 0; j < p->dim[0]; j++) {
         ti[e] = total; tj[e] = off[0] + j; tx[e] = J->grad[j]; e++;
+    }
+    if (arc) {
+        for (int j = 0; j < p->dim[0]; j++) {
+            ti[e] = total + 1; tj[e] = off[0] + j; tx[e] = arc->a[j]; e++;
+        }
+        ti[e] = total + 1; tj[e] = total + 1; tx[e] = arc->a[p->dim[0]]; e++;
+        rhs[total + 1] = -h;
     }
     for (int i = 0; i < total; i++)
         rhs[i] = -r[i];
@@ -414,8 +483,8 @@ static void monodromy(const shoot_problem *p, const shoot_jacobian *J, shoot_res
 
 /* ------------------------------------------------------------------ Newton */
 
-int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *J, double *x,
-                double *period, shoot_result *r)
+static int solve(const shoot_problem *p, const shoot_options *o, const shoot_arclength *arc,
+                 shoot_jacobian *J, double *x, double *period, double *lambda, shoot_result *r)
 {
     memset(r, 0, sizeof *r);
     if (!problem_ok(p, r->message, sizeof r->message))
@@ -431,7 +500,7 @@ int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *
         }
     int off[SHOOT_MAX_SEGMENTS], total;
     offsets(p, off, &total);
-    size_t sz = (size_t)total + 1;
+    size_t sz = (size_t)total + 2;
     double *y = malloc(sz * sizeof *y), *res = malloc(sz * sizeof *res);
     double *d = malloc(sz * sizeof *d), *xt = malloc(sz * sizeof *xt);
     double *yt = malloc(sz * sizeof *yt), *rt = malloc(sz * sizeof *rt);
@@ -440,8 +509,9 @@ int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *
         snprintf(r->message, sizeof r->message, "out of memory");
         goto done;
     }
-    double g, norm;
-    if (residuals(p, x, *period, y, res, &g, &norm, &r->flows, r->message, sizeof r->message)) {
+    double g, h, norm;
+    if (residuals(p, arc, x, *period, *lambda, y, res, &g, &h, &norm, &r->flows, r->message,
+                  sizeof r->message)) {
         char why[256];
         snprintf(why, sizeof why, "%s", r->message);
         snprintf(r->message, sizeof r->message, "at the initial guess: %.200s", why);
@@ -458,27 +528,32 @@ int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *
             goto done;
         }
         if (stale && !fresh) {
-            if (jacobian(p, o, J, x, *period, y, &r->flows, r->message, sizeof r->message))
+            if (jacobian(p, o, arc, J, x, *period, *lambda, y, &r->flows, r->message,
+                         sizeof r->message))
                 goto done;
             r->jacobians++;
             fresh = 1;
             stale = 0;
         }
-        if (newton_direction(p, J, res, g, d, r->message, sizeof r->message))
+        if (newton_direction(p, arc, J, res, g, h, d, r->message, sizeof r->message))
             goto done;
         /* Damped step: halve until the residual shrinks and the flow is defined. */
-        double alpha = 1.0, tnorm = 0.0, tg = 0.0, tperiod = 0.0;
+        double alpha = 1.0, tnorm = 0.0, tg = 0.0, th = 0.0, tperiod = 0.0;
+        double tlambda = *lambda;
         int ok = 0;
         char why[256] = "";
         for (int half = 0; half < 6; half++, alpha *= 0.5) {
             for (int i = 0; i < total; i++)
                 xt[i] = x[i] + alpha * d[i];
             tperiod = *period + alpha * d[total];
+            if (arc)
+                tlambda = *lambda + alpha * d[total + 1];
             if (!(tperiod > 0)) {
                 snprintf(why, sizeof why, "the period would not be positive");
                 continue;
             }
-            if (residuals(p, xt, tperiod, yt, rt, &tg, &tnorm, &r->flows, why, sizeof why))
+            if (residuals(p, arc, xt, tperiod, tlambda, yt, rt, &tg, &th, &tnorm, &r->flows, why,
+                          sizeof why))
                 continue;
             if (tnorm < norm) {
                 ok = 1;
@@ -498,16 +573,21 @@ int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *
             goto done;
         }
         double step = 0.0;
-        for (int i = 0; i <= total; i++)
+        for (int i = 0; i <= total + (arc != NULL); i++)
             step = fmax(step, fabs(alpha * d[i]));
         memcpy(x, xt, (size_t)total * sizeof(double));
         memcpy(y, yt, (size_t)total * sizeof(double));
         memcpy(res, rt, (size_t)total * sizeof(double));
         *period = tperiod;
+        *lambda = tlambda;
         g = tg;
+        h = th;
         r->iterations++;
-        logf_(o, "shooting: step %d, damping %g, size %.3e, residual %.3e -> %.3e, period %.9f\n",
+        logf_(o, "shooting: step %d, damping %g, size %.3e, residual %.3e -> %.3e, period %.9f",
               r->iterations, alpha, step, norm, tnorm, *period);
+        if (arc)
+            logf_(o, ", parameter %.9g", *lambda);
+        logf_(o, "\n");
         if (tnorm > o->stall_ratio * norm)
             stale = 1;
         norm = tnorm;
@@ -522,7 +602,8 @@ int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *
     /* The multipliers are the orbit's: a Jacobian taken a step away from it
      * is re-evaluated (unless the caller allows the last one). */
     if (!J->valid || (o->final_jacobian && !fresh)) {
-        if (jacobian(p, o, J, x, *period, y, &r->flows, r->message, sizeof r->message)) {
+        if (jacobian(p, o, arc, J, x, *period, *lambda, y, &r->flows, r->message,
+                     sizeof r->message)) {
             r->converged = 0;
             goto done;
         }
@@ -544,6 +625,28 @@ int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *
 done:
     if (!r->converged)
         r->period = *period;
+    if (arc)
+        arc->set_param(p->user, *lambda);  /* the caller's flow at the returned point */
     free(y); free(res); free(d); free(xt); free(yt); free(rt);
     return rc;
+}
+
+int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *J, double *x,
+                double *period, shoot_result *r)
+{
+    double unused = 0.0;
+    return solve(p, o, NULL, J, x, period, &unused, r);
+}
+
+int shoot_solve_arclength(const shoot_problem *p, const shoot_options *o,
+                          const shoot_arclength *arc, shoot_jacobian *J, double *x,
+                          double *period, double *lambda, shoot_result *r)
+{
+    if (!arc || !arc->set_param || !arc->a || !arc->base || !(arc->fd_param > 0)) {
+        memset(r, 0, sizeof *r);
+        snprintf(r->message, sizeof r->message,
+                 "continuation needs set_param, a, base and a positive fd_param");
+        return 1;
+    }
+    return solve(p, o, arc, J, x, period, lambda, r);
 }

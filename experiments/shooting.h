@@ -92,6 +92,30 @@ void shoot_jacobian_free(shoot_jacobian *j);
 int shoot_solve(const shoot_problem *p, const shoot_options *o, shoot_jacobian *jac, double *x,
                 double *period, shoot_result *r);
 
+/* Pseudo-arclength continuation: the flow also depends on a parameter
+ * lambda, which becomes an unknown, and the equations gain one row,
+ *     sum_i a_i (z_i - base_i) = ds,   z = (x_0, lambda)  (dim[0] + 1 entries)
+ * With a the (weighted) unit tangent of the branch at base, the solution is
+ * the point at arclength ds along the branch from base, measured along a:
+ * the branch can turn back in lambda (a fold) and the system stays regular.
+ * set_param(user, lambda) is called before every flow the solver makes; the
+ * segment Jacobians gain a column dPhi_k/dlambda (central differences with
+ * step fd_param). The multipliers are those at the converged lambda. */
+typedef void (*shoot_param_fn)(void *user, double lambda);
+
+typedef struct shoot_arclength {
+    shoot_param_fn set_param;
+    const double *a;             /* [dim[0] + 1] row of the condition, lambda last */
+    const double *base;          /* [dim[0] + 1] the previous point (x_0, lambda) */
+    double ds;                   /* arclength of the step, in the units a measures */
+    double fd_param;             /* finite-difference step in lambda */
+} shoot_arclength;
+
+/* As shoot_solve, with *lambda (in: guess, out: solution) as one more unknown. */
+int shoot_solve_arclength(const shoot_problem *p, const shoot_options *o,
+                          const shoot_arclength *arc, shoot_jacobian *jac, double *x,
+                          double *period, double *lambda, shoot_result *r);
+
 /* Eigenvalues of the row-major n x n matrix a (not changed): 0, or non-zero
  * if LAPACK failed. With flow (may be NULL), *trivial is the index of the
  * eigenvalue whose eigenvector is most nearly parallel to flow and

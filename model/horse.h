@@ -246,6 +246,11 @@ int horse_sim_advance(horse_sim *sim, const horse_state *from, double duration, 
  * forces and efforts (the energy book fields are zero except the energies). */
 void horse_sim_describe(horse_sim *sim, const horse_state *s, horse_sample *out);
 
+/* Replace the six per-speed unknowns (and the gait's speed) for every later
+ * horse_sim_advance; the initial state (built from the old gait) is kept.
+ * For continuation in the gait (horse continue). */
+void horse_sim_set_gait(horse_sim *sim, const horse_gait *g);
+
 #ifdef __cplusplus
 }
 #endif

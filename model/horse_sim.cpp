@@ -910,3 +910,10 @@ extern "C" void horse_sim_describe(horse_sim *h, const horse_state *hs, horse_sa
     fill_sample(h, s, 0.0, out);
     out->energy_balance = 0.0;
 }
+
+extern "C" void horse_sim_set_gait(horse_sim *h, const horse_gait *g)
+{
+    // The controller reads cfg.gait at every evaluation; nothing else of the
+    // built system depends on it after the initial state.
+    h->cfg.gait = *g;
+}

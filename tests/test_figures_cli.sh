@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command-line checks of the figure and table subcommands (phases, sequence, disturb,
-# sweep, cut, table) and of experiments/figures.sh: help, bad input (exit 2), outputs
+# sweep, cut, table, continue) and of experiments/figures.sh: help, bad input (exit 2), outputs
 # written whole (no temporary file left), short real runs on a committed gait.
 # usage: tests/test_figures_cli.sh PATH/TO/horse
 # Ends with a line "N passed, M failed"; exit status 0 only if M is 0.
@@ -72,6 +72,34 @@ run 2 "table --robustness without its file" -- table "$gait" --data "$work/nodat
 run 2 "table without --data" -- table "$gait" --out "$work/x"
 run 2 "table with no data" -- table "$gait" --data "$work/nodata" --out "$work/x"
 contains "$work/err" "nodata/sweep/gallop-5.0.csv" "table names the missing file"
+
+# --- horse continue: bad input is refused before any shooting
+g52="$root/experiments/gaits/gallop-5.2.ini"
+run 0 "continue --help" -- continue --help
+contains "$work/out" "usage: horse continue" "continue --help prints its usage"
+run 2 "continue with one gait" -- continue "$gait" --out "$work/b.csv"
+contains "$work/err" "at least two gait files" "continue wants a family"
+run 2 "continue without --out" -- continue "$gait" "$g52"
+contains "$work/err" "--out" "continue names the missing --out"
+run 2 "continue with an unknown option" -- continue "$gait" "$g52" --out "$work/b.csv" --frobnicate
+contains "$work/err" "--frobnicate" "continue names the unknown option"
+run 2 "continue with a missing gait file" -- continue "$gait" "$work/none.ini" --out "$work/b.csv"
+contains "$work/err" "none.ini" "continue names the missing gait file"
+run 2 "continue with a bad --step" -- continue "$gait" "$g52" --out "$work/b.csv" --step 0
+contains "$work/err" "--step" "continue names the bad --step"
+sed 's/^k_leg_hind = .*/k_leg_hind = 9000 ; N\/m/' "$g52" > "$work/other-family.ini"
+run 2 "continue with gaits of two families" -- continue "$gait" "$work/other-family.ini" --out "$work/b.csv"
+contains "$work/err" "controller.k_leg_hind differs" "continue names the differing fixed parameter"
+run 2 "continue with two gaits of one speed" -- continue "$gait" "$gait" --out "$work/b.csv"
+contains "$work/err" "the same gait.speed" "continue refuses a repeated speed"
+run 2 "continue --from off the family" -- continue "$gait" "$g52" --out "$work/b.csv" --from 5.1
+contains "$work/err" "not the speed of any gait" "continue names the bad --from"
+run 2 "continue --resume without the file" -- continue "$gait" "$g52" --out "$work/none.csv" --resume
+contains "$work/err" "none.csv" "continue --resume names the missing branch file"
+printf 'point,u_m_per_s,period_s\n0,5.2,0.447\n1,oops,0.447\n' > "$work/bad-branch.csv"
+run 2 "continue --resume from a malformed branch" -- continue "$gait" "$g52" --out "$work/bad-branch.csv" --resume
+contains "$work/err" "bad-branch.csv" "continue --resume names the malformed branch file"
+if [ -e "$work/b.csv" ]; then fail "continue wrote a branch on bad input"; else pass; fi
 
 # --- short real runs (2 s transient: the strides the search scores; few cycles)
 d="$work/data"

@@ -14,7 +14,8 @@
  *    V, period 2 V / g; multipliers 1 and e (apex map v' = e v + (1 - e) V).
  *    The flow crosses the impact inside a segment: the finite differences go
  *    through the reset, as the horse's go through touchdowns.
- * Every flow is exact (closed form), so the tolerances below only carry the
+ * 4. A fold of cycles, followed by pseudo-arclength continuation (below).
+ * Flows 1-3 are exact (closed form), so the tolerances below only carry the
  * finite differences' error. */
 #include <math.h>
 #include <stdio.h>
@@ -231,6 +232,114 @@ static void test_bouncing_ball(void)
     shoot_jacobian_free(J);
 }
 
+/* ------------------------------------------------------------ a fold of cycles */
+
+/* r' = r (mu + 2 r^2 - r^4), theta' = OMEGA: cycles at r^2 = 1 +- sqrt(1 + mu),
+ * an outer stable branch (mu > -1) and an inner unstable one (-1 < mu < 0)
+ * that meet in a fold at mu = -1, r = 1. Radial multiplier exp(T f'(r)),
+ * f'(r) = 4 r^2 (1 - r^2) on a cycle, T = 2 pi / OMEGA = 1 s. Fixed-step RK4
+ * (no closed form); its error, about 1e-11, is below the checks. */
+typedef struct fold_user {
+    double mu;
+} fold_user;
+
+static void fold_field(double mu, const double *x, double *f)
+{
+    double r2 = x[0] * x[0] + x[1] * x[1], g = mu + 2.0 * r2 - r2 * r2;
+    f[0] = g * x[0] - OMEGA * x[1];
+    f[1] = g * x[1] + OMEGA * x[0];
+}
+
+static int fold_flow(void *user, int seg, const double *x, double tau, double *y, char *msg,
+                     size_t n)
+{
+    (void)seg; (void)msg; (void)n;
+    double mu = ((fold_user *)user)->mu, z[2] = {x[0], x[1]};
+    int steps = (int)ceil(fabs(tau) * 2000.0);
+    double h = tau / steps;
+    for (int s = 0; s < steps; s++) {
+        double k1[2], k2[2], k3[2], k4[2], t[2];
+        fold_field(mu, z, k1);
+        t[0] = z[0] + 0.5 * h * k1[0]; t[1] = z[1] + 0.5 * h * k1[1];
+        fold_field(mu, t, k2);
+        t[0] = z[0] + 0.5 * h * k2[0]; t[1] = z[1] + 0.5 * h * k2[1];
+        fold_field(mu, t, k3);
+        t[0] = z[0] + h * k3[0]; t[1] = z[1] + h * k3[1];
+        fold_field(mu, t, k4);
+        for (int i = 0; i < 2; i++)
+            z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    y[0] = z[0];
+    y[1] = z[1];
+    return 0;
+}
+
+static void fold_set(void *user, double mu) { ((fold_user *)user)->mu = mu; }
+
+/* Around the fold by pseudo-arclength steps with a secant predictor: from
+ * the outer branch at mu = -0.5, down to mu = -1 and back up the inner one.
+ * Every point must lie on the analytic branch with its analytic multiplier. */
+static void test_fold(void)
+{
+    enum { M = 2 };
+    int dim[M] = {2, 2};
+    double cut[M + 1] = {0.0, 0.5, 1.0};
+    fold_user u = {-0.5};
+    shoot_problem p = {M, dim, cut, fold_flow, sl_phase, &u};
+    shoot_options o;
+    shoot_default_options(&o);
+    o.tol = 1e-10;
+    o.fd_step = 1e-6;
+    shoot_jacobian *J = shoot_jacobian_new(&p);
+    shoot_result r;
+    /* Two points at fixed mu start the secant. */
+    double z[2][3], x[2 * M], period = 1.0;
+    for (int k = 0; k < 2; k++) {
+        u.mu = k ? -0.55 : -0.5;
+        double start[2] = {sqrt(1.0 + sqrt(1.0 + u.mu)) + 0.01, 0.0};
+        guess(&p, fold_flow, start, period, x);
+        CHECK(shoot_solve(&p, &o, J, x, &period, &r) == 0, "fold, mu = %g: %s", u.mu, r.message);
+        z[k][0] = x[0]; z[k][1] = x[1]; z[k][2] = u.mu;
+    }
+    double ds = 0.06, min_mu = 0.0, worst_branch = 0.0, worst_mult = 0.0;
+    int inner = 0, steps = 0;
+    for (; steps < 40 && !inner; steps++) {
+        double t[3], norm = 0.0;
+        for (int i = 0; i < 3; i++) {
+            t[i] = z[1][i] - z[0][i];
+            norm += t[i] * t[i];
+        }
+        norm = sqrt(norm);
+        for (int i = 0; i < 3; i++)
+            t[i] /= norm;
+        shoot_arclength arc = {fold_set, t, z[1], ds, 1e-6};
+        double mu = z[1][2] + ds * t[2], start[2] = {z[1][0] + ds * t[0], z[1][1] + ds * t[1]};
+        u.mu = mu;
+        guess(&p, fold_flow, start, period, x);
+        int rc = shoot_solve_arclength(&p, &o, &arc, J, x, &period, &mu, &r);
+        CHECK(rc == 0, "fold, arclength step %d from mu = %g: %s", steps, z[1][2], r.message);
+        if (rc)
+            break;
+        CHECK(u.mu == mu, "the flow's parameter is left at the solution");
+        double r2 = x[0] * x[0] + x[1] * x[1];
+        worst_branch = fmax(worst_branch, fabs(mu - (r2 * r2 - 2.0 * r2)));
+        worst_mult = fmax(worst_mult, fabs(r.max_modulus - exp(4.0 * r2 * (1.0 - r2))));
+        CHECK(fabs(period - 1.0) < 1e-9, "fold: period %.12f at mu = %g", period, mu);
+        min_mu = fmin(min_mu, mu);
+        inner = r2 < 1.0 && mu > -0.9;
+        memcpy(z[0], z[1], sizeof z[1]);
+        z[1][0] = x[0]; z[1][1] = x[1]; z[1][2] = mu;
+    }
+    CHECK(worst_branch < 1e-8, "fold: a point is %.2e off mu = r^4 - 2 r^2", worst_branch);
+    CHECK(worst_mult < 1e-6, "fold: a multiplier is %.2e off exp(4 r^2 (1 - r^2))", worst_mult);
+    CHECK(min_mu < -0.995 && min_mu > -1.0 - 1e-9, "fold: the branch turned at mu = %.6f, "
+          "not at -1", min_mu);
+    CHECK(inner, "fold: after %d steps not back up the inner branch (r^2 < 1, mu > -0.9)", steps);
+    printf("fold: %d arclength steps, turned at mu = %.6f, worst branch error %.2e, worst "
+           "multiplier error %.2e\n", steps, min_mu, worst_branch, worst_mult);
+    shoot_jacobian_free(J);
+}
+
 /* ------------------------------------------------------------ bad input */
 
 static void test_failures(void)
@@ -264,6 +373,7 @@ int main(void)
     test_stuart_landau();
     test_mixed_dimensions();
     test_bouncing_ball();
+    test_fold();
     test_failures();
     return check_summary();
 }

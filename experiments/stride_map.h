@@ -1,0 +1,61 @@
+/* The gallop's stride as a multiple-shooting problem (experiments/shooting.h):
+ * the hybrid state vector, the section, the cuts and the segment flows.
+ * horse orbit and horse continue build on it; docs/orbit.md explains the
+ * choices. */
+#ifndef HORSE_STRIDE_MAP_H
+#define HORSE_STRIDE_MAP_H
+
+#include "horse.h"
+#include "shooting.h"
+
+#define STRIDE_MAP_MAX_CUTS 32
+#define STRIDE_LIMIT 2.0         /* s, a stride longer than this is no gallop */
+
+/* Every segment starts at this time (s), not 0: a debouncing foot's
+ * t_off = T0 - elapsed stays >= 0 (t_off < 0 means "in the ground" to the
+ * controller). The flow is autonomous: T0 changes only the clock readings. */
+#define STRIDE_MAP_T0 1.0
+
+typedef struct stride_map {
+    const char *cmd;             /* message prefix, e.g. "horse orbit" */
+    horse_sim *sim;              /* the simulator of the segment flows */
+    int m;                       /* segments, 1..STRIDE_MAP_MAX_CUTS */
+    horse_state tmpl[STRIDE_MAP_MAX_CUTS]; /* normalized discrete state at each cut */
+    int dim[STRIDE_MAP_MAX_CUTS];
+    double cut[STRIDE_MAP_MAX_CUTS + 1];   /* fractions of the period */
+    double section_height;       /* m, hind1 foot height on the section */
+} stride_map;
+
+/* The shooting problem on m (flow and phase condition read m). */
+shoot_problem stride_map_problem(stride_map *m);
+
+/* From the gait's initial state: `transient` s on `fast`, then two hind1
+ * touchdowns on m->sim. Chooses the section (hind1 foot height a few ms before
+ * hind1 retracts) and then does what stride_map_from_section does. m->cmd,
+ * m->sim and m->m must be set. Returns a horse exit status, with a message on
+ * stderr; *delta is the time from the section to hind1's touchdown (s). */
+int stride_map_reference(stride_map *m, horse_sim *fast, double transient, double *x,
+                         double *period, double *delta);
+
+/* From a state on the section (m->section_height set): one period of m->sim
+ * from it, cuts placed clear of its events, the templates and the guess x
+ * (the pass through the cuts). Fails (with a message) when the pass does not
+ * come back to the section's discrete state. */
+int stride_map_from_section(stride_map *m, const horse_state *section, double period,
+                            double *x);
+
+/* The packed vector of a state (returns its dimension), and back on a
+ * template; normalize shifts a state to t = origin and x = 0. */
+int stride_map_pack(const horse_state *s, double *v);
+void stride_map_unpack(const horse_state *tmpl, const double *v, horse_state *s);
+void stride_map_normalize(horse_state *s, double origin);
+
+/* Same discrete state (phases, contacts, debounces, clocks, flags); if not,
+ * why says which. */
+int stride_map_same_mode(const horse_state *a, const horse_state *b, char *why, size_t n);
+
+/* The gait at a shooting accuracy: error-controlled Merson, events located to
+ * 1 % of the accuracy in time. */
+horse_config stride_map_at_accuracy(const horse_config *cfg, double accuracy);
+
+#endif

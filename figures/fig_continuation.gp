@@ -1,0 +1,46 @@
+# Beyond the paper (issue 5): the period-1 gallop followed across speed by
+# pseudo-arclength continuation (horse continue, docs/orbit.md): period, stride length
+# and the largest Floquet multiplier along the branch, against the mean speed.
+# Data: branch (default experiments/continuation/gallop-branch.csv, from make continuation).
+figdir = system("dirname '".ARG0."'")
+load figdir.'/common.gp'
+if (!exists("branch")) branch = 'experiments/continuation/gallop-branch.csv'
+name = 'fig_continuation'
+
+# The last point: where the branch ends.
+stats branch using 'mean_speed_m_per_s' nooutput
+last = STATS_records - 1
+eval cell_cmd(branch, last, 'mean_speed_m_per_s'); u_end = VALUE
+eval cell_cmd(branch, last, 'max_modulus'); m_end = VALUE
+
+do for [fmt in 'pdf png'] {
+    eval term_for(fmt, name, 18, 7)
+    set multiplot layout 1,3 title 'The period-1 gallop along its branch (pseudo-arclength continuation in the nominal speed U)' margins 0.07, 0.98, 0.2, 0.85 spacing 0.08
+    set grid lc rgb '#dddddd' lw 1 dt solid
+    set xlabel 'mean speed (m/s)'
+    set key top left opaque box lc rgb '#cccccc' samplen 1.5
+    set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.03 left
+
+    set title '(a) period'
+    set ylabel 'period (s)'
+    set format y '%.4f'
+    plot branch using 'mean_speed_m_per_s':'period_s' with linespoints pt 7 ps 0.8 lc rgb '#222222' title 'branch', \
+         0.447 with lines lc rgb '#000000' dt (4,3) title 'clock: 0.41 + 0.037 s'
+    set format y '%g'
+    unset label
+
+    set title '(b) stride length'
+    set ylabel 'stride length (m)'
+    plot branch using 'mean_speed_m_per_s':'stride_length_m' with linespoints pt 7 ps 0.8 lc rgb '#2166ac' title 'branch'
+
+    set title '(c) largest non-trivial multiplier'
+    set ylabel '|{/Symbol m}|_{max}'
+    set yrange [0:*]
+    set label 1 'branch ends' at u_end, m_end offset 0.5, -1 left font ',6'
+    plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus', \
+         branch using 'mean_speed_m_per_s':(abs($7)) with lines lc rgb '#ef8a62' dt (2,2) title '|Re| of the leading one'
+    unset label 1
+    unset multiplot
+    unset output
+}
