@@ -194,7 +194,7 @@ static int param_columns(const shoot_problem *p, const shoot_arclength *arc, sho
                 continue;
             }
         }
-        snprintf(msg, n, "Jacobian, segment %d, parameter perturbed: %s", k, why);
+        snprintf(msg, n, "Jacobian, segment %d, parameter perturbed: %.180s", k, why);
         rc = 1;
     }
     arc->set_param(p->user, lambda);
@@ -221,14 +221,15 @@ static int jacobian(const shoot_problem *p, const shoot_options *o, const shoot_
             xp[j] = xk[j] + o->fd_step;
             (*flows)++;
             if (p->flow(p->user, k, xp, tau, yp, why, sizeof why)) {
-                snprintf(msg, n, "Jacobian, segment %d, coordinate %d perturbed: %s", k, j, why);
+                snprintf(msg, n, "Jacobian, segment %d, coordinate %d perturbed: %.180s", k, j,
+                         why);
                 return 1;
             }
             if (o->central) {
                 xp[j] = xk[j] - o->fd_step;
                 (*flows)++;
                 if (p->flow(p->user, k, xp, tau, ym, why, sizeof why)) {
-                    snprintf(msg, n, "Jacobian, segment %d, coordinate %d perturbed: %s", k, j,
+                    snprintf(msg, n, "Jacobian, segment %d, coordinate %d perturbed: %.180s", k, j,
                              why);
                     return 1;
                 }
@@ -243,13 +244,13 @@ static int jacobian(const shoot_problem *p, const shoot_options *o, const shoot_
         double dc = p->cut[k + 1] - p->cut[k];
         (*flows)++;
         if (p->flow(p->user, k, xk, tau + o->fd_time, yp, why, sizeof why)) {
-            snprintf(msg, n, "Jacobian, segment %d, duration perturbed: %s", k, why);
+            snprintf(msg, n, "Jacobian, segment %d, duration perturbed: %.180s", k, why);
             return 1;
         }
         if (o->central) {
             (*flows)++;
             if (p->flow(p->user, k, xk, tau - o->fd_time, ym, why, sizeof why)) {
-                snprintf(msg, n, "Jacobian, segment %d, duration perturbed: %s", k, why);
+                snprintf(msg, n, "Jacobian, segment %d, duration perturbed: %.180s", k, why);
                 return 1;
             }
             for (int i = 0; i < rows; i++)
