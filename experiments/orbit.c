@@ -27,7 +27,8 @@ void usage_orbit(FILE *f)
             "                   [--coarse-accuracy A] [--transient S] [--max-iter N] [--fd-step H]\n"
             "                   [--write-start OUT.ini] [--set section.key=value]...\n"
             "                   [--json] [--verbose]\n"
-            "       horse orbit GAIT.ini --follow N [--accuracy A] [--set ...] [--json]\n"
+            "       horse orbit GAIT.ini --follow N [--fit-from K] [--accuracy A] [--set ...]\n"
+            "                   [--json]\n"
             "\n"
             "Find the gait's period-1 limit cycle by multiple shooting and print its\n"
             "residual, period and Floquet multipliers (docs/orbit.md).\n"
@@ -65,6 +66,8 @@ void usage_orbit(FILE *f)
             "                      and print how far each touchdown state is from the\n"
             "                      previous one (the drift) and its mean decay per cycle\n"
             "                      (exp of the least-squares slope of ln drift)\n"
+            "  --fit-from K        with --follow: fit the decay to cycles K..N only (default\n"
+            "                      1), once the faster modes have died out\n"
             "  --set S.K=V         override one gait-file key (`horse params`; state.KEY for a\n"
             "                      gait with a [state] section)\n"
             "  --json              print the result as one JSON object: residual, period,\n"
@@ -85,7 +88,7 @@ typedef struct orbit_args {
     const char *write_start;
     const char *sets[MAX_SETS];
     int n_sets;
-    int segments, max_iter, follow;
+    int segments, max_iter, follow, fit_from;
     double tol, accuracy, coarse_accuracy, transient, fd_step;
     int json, verbose, help;
 } orbit_args;
@@ -104,6 +107,7 @@ static void default_args(orbit_args *a)
     memset(a, 0, sizeof *a);
     a->segments = 8;
     a->max_iter = 10;
+    a->fit_from = 1;
     a->tol = 1e-8;
     a->accuracy = ORBIT_ACCURACY;
     a->coarse_accuracy = 1e-8;
@@ -145,6 +149,11 @@ static int parse_args(int argc, char **argv, orbit_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_integer(v, 1, 1000, &a->follow))
                 return bad_usage("--follow: '%s' is not a whole number in [1, 1000]", v);
+        } else if (cli_option_value(argc, argv, &i, "--fit-from", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_integer(v, 1, 1000, &a->fit_from))
+                return bad_usage("--fit-from: '%s' is not a whole number in [1, 1000]", v);
         } else if (cli_option_value(argc, argv, &i, "--tol", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
@@ -188,6 +197,9 @@ static int parse_args(int argc, char **argv, orbit_args *a)
         return bad_usage("%s", "no gait file given");
     if (a->follow && a->write_start)
         return bad_usage("%s", "--follow runs no shooting: it cannot --write-start");
+    if (a->fit_from > 1 && a->fit_from + 1 > a->follow)
+        return bad_usage("%s", "--fit-from K needs --follow N with N >= K + 1 (two cycles to "
+                               "fit)");
     return HORSE_EXIT_OK;
 }
 
@@ -244,12 +256,13 @@ static int follow(const orbit_args *a, horse_sim *sim)
     for (int k = 0; k < n; k++)
         max_drift = fmax(max_drift, drift[k]);
     /* Mean decay per cycle: exp of the least-squares slope of ln(drift) over
-     * the cycle index (a complex dominant pair makes single ratios wobble). */
+     * the cycle index, cycles fit_from..n (a complex dominant pair makes
+     * single ratios wobble). */
     double decay = NAN;
     if (n >= 2) {
         double sk = 0, sl = 0, skk = 0, skl = 0;
         int m = 0;
-        for (int k = 0; k < n; k++) {
+        for (int k = a->fit_from - 1; k < n; k++) {
             if (!(drift[k] > 0))
                 continue;
             double l = log(drift[k]);
@@ -277,7 +290,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
         }
         printf("], \"max_drift\": ");
         cli_json_number(stdout, max_drift);
-        printf(", \"decay_per_cycle\": ");
+        printf(", \"fit_from\": %d, \"decay_per_cycle\": ", a->fit_from);
         cli_json_number(stdout, decay);
         printf("}\n");
     } else {
@@ -287,8 +300,8 @@ static int follow(const orbit_args *a, horse_sim *sim)
         for (int k = 0; k < n; k++)
             printf("%5d  %13.9f  %11.9f  %.3e\n", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k],
                    drift[k]);
-        printf("max drift %.3e; mean decay per cycle %.6f (least-squares slope of ln drift)\n",
-               max_drift, decay);
+        printf("max drift %.3e; mean decay per cycle %.6f (least-squares slope of ln drift, "
+               "cycles %d-%d)\n", max_drift, decay, a->fit_from, n);
     }
     return HORSE_EXIT_OK;
 }

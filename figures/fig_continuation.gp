@@ -15,15 +15,16 @@ eval cell_cmd(branch, last, 'max_modulus'); m_end = VALUE
 
 do for [fmt in 'pdf png'] {
     eval term_for(fmt, name, 18, 7)
-    set multiplot layout 1,3 title 'The period-1 gallop along its branch (pseudo-arclength continuation in the nominal speed U)' margins 0.07, 0.98, 0.2, 0.85 spacing 0.08
+    set multiplot layout 1,3 title 'The period-1 gallop along its branch (pseudo-arclength continuation in the nominal speed U)' margins 0.07, 0.98, 0.2, 0.8 spacing 0.08
     set grid lc rgb '#dddddd' lw 1 dt solid
     set xlabel 'mean speed (m/s)'
-    set key top left opaque box lc rgb '#cccccc' samplen 1.5
+    set key bottom right box lc rgb '#cccccc' samplen 1.5
     set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.03 left
 
     set title '(a) period'
     set ylabel 'period (s)'
-    set format y '%.4f'
+    set yrange [0.440:0.455]
+    set format y '%.3f'
     plot branch using 'mean_speed_m_per_s':'period_s' with linespoints pt 7 ps 0.8 lc rgb '#222222' title 'branch', \
          0.447 with lines lc rgb '#000000' dt (4,3) title 'clock: 0.41 + 0.037 s'
     set format y '%g'
@@ -31,11 +32,13 @@ do for [fmt in 'pdf png'] {
 
     set title '(b) stride length'
     set ylabel 'stride length (m)'
+    set yrange [*:*]
     plot branch using 'mean_speed_m_per_s':'stride_length_m' with linespoints pt 7 ps 0.8 lc rgb '#2166ac' title 'branch'
 
     set title '(c) largest non-trivial multiplier'
     set ylabel '|{/Symbol m}|_{max}'
-    set yrange [0:*]
+    set yrange [0:1.2]
+    set key bottom left
     set label 1 'branch ends' at u_end, m_end offset 0.5, -1 left font ',6'
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
          branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus', \

@@ -10,7 +10,8 @@
 #
 # Generated into paper/build/ (with LaTeX's own files):
 #   numbers.tex  the numbers the text quotes (figures/numbers.sh)
-#   gaits.tex    the gaits of the figures and the speeds the gait table lacks
+#   gaits.tex    the gaits of the figures, the speeds the gait table lacks, the
+#                continuation branch's numbers (BRANCH, as experiments/figures.sh)
 #   bands.tex    the tolerance bands and their results (tests/test_bands.sh --check-only)
 #   jobs.txt     the command of every figure job (experiments/figures.sh --list)
 set -euo pipefail
@@ -29,7 +30,7 @@ for f in tables/table_params.tex tables/table_gaits.tex tables/table_mechanics.t
     tables/table_cost.tex tables/table_ground.tex tables/table_onsets.tex tables/gaits.csv \
     tables/table_robustness.tex \
     fig2_hind1_aerial.pdf fig3_hind.pdf fig4_hind_fore.pdf fig5_fore.pdf fig6_sequence.pdf \
-    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf fig_robustness.pdf; do
+    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf fig_robustness.pdf fig_continuation.pdf; do
     [ -f "$OUT/$f" ] || missing+=("$OUT/$f")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -56,6 +57,26 @@ mkdir -p "$B"
           s = s (s ? ", " : "") $1 " " (v == "" ? "--" : sprintf("%.3f", v)) }
         END { gsub(/_/, "\\_", s); print s }' "$ref")
     echo "\\newcommand{\\FloquetList}{$fl}"
+    # The continuation branch (make continuation; horse continue): its span, its
+    # largest-multiplier range, where that is >= 1, and why the branch ended.
+    br=${BRANCH:-experiments/continuation/gallop-branch.csv}
+    [ -f "$br" ] || { echo "paper: $br is missing (make continuation writes it)" >&2; exit 1; }
+    awk -F, '/^# the branch ended/ { sub(/^# the branch ended /, ""); why = $0; next }
+        /^#/ { next }
+        !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { n++; v = $(c["mean_speed_m_per_s"]); m = $(c["max_modulus"])
+          if (n == 1) { v0 = v; lo = m; hi = m } ; v1 = v
+          if (m < lo) lo = m; if (m > hi) hi = m
+          if (m >= 1) un = un (un ? ", " : "") sprintf("%.2f", v) }
+        END { if (why == "") why = "it reached the end of the range asked for"
+              gsub(/[_%&#$]/, "\\\\&", why)
+              printf "\\newcommand{\\BranchPoints}{%d}\n", n
+              printf "\\newcommand{\\BranchSpeedFrom}{%.2f}\n", v0
+              printf "\\newcommand{\\BranchSpeedTo}{%.2f}\n", v1
+              printf "\\newcommand{\\BranchModLow}{%.3f}\n", lo
+              printf "\\newcommand{\\BranchModHigh}{%.3f}\n", hi
+              printf "\\newcommand{\\BranchUnstable}{%s}\n", un ? un : "none"
+              printf "\\newcommand{\\BranchEnd}{%s}\n", why }' "$br"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"

@@ -17,6 +17,10 @@
 #     at the orbit's accuracy; the least-squares slope of ln drift over cycles 10-40
 #     (the faster modes gone) gives a decay per cycle that must equal max_modulus
 #     within 0.03. docs/orbit.md measured 0.002 on an earlier gait.
+# (f) the Fig. 7 recovery follows the soft ground's multipliers: the start file run on
+#     the 698 kN/m ground (--follow 40, the decay fitted over all 40 cycles) approaches
+#     the soft ground's cycle by its max_modulus per cycle, within 0.03 (docs/orbit.md:
+#     0.8320 against 0.8305 at 5.2 m/s).
 # Usage: test_orbit.sh [--reference RESULTS.csv] HORSE_BINARY GAIT_DIR SPEED...
 set -u
 reference=""
@@ -38,6 +42,23 @@ pass() { passed=$((passed + 1)); }
 fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+
+# decay_check FOLLOW.json ORBIT.json WHAT: the decay per cycle of a --follow run equals the
+# orbit's max_modulus within 0.03.
+decay_check() {
+    python3 - "$1" "$2" "$u" "$3" <<'EOF'
+import json, sys
+decay = json.load(open(sys.argv[1]))["decay_per_cycle"]
+mu = json.load(open(sys.argv[2]))["max_modulus"]
+u, what = sys.argv[3], sys.argv[4]
+print("%s m/s: %s decays by %.4f per cycle; max_modulus %.4f; difference %+.4f"
+      % (u, what, decay, mu, decay - mu))
+if not abs(decay - mu) <= 0.03:
+    print("FAILED: %s m/s: %s: decay %.4f per cycle is not the dominant multiplier's %.4f "
+          "within 0.03" % (u, what, decay, mu))
+    sys.exit(1)
+EOF
+}
 
 for u in "${speeds[@]}"; do
     gait=$dir/gallop-$u.ini
@@ -103,28 +124,25 @@ EOF
     pitch_rate=$(awk '/^\[/ { in_state = ($0 ~ /^\[state\]/) }
                       in_state && $1 == "pitch_rate" { print $3 + 0.002; exit }' "$start")
     if [ -z "$pitch_rate" ]; then fail "$u m/s: no [state] pitch_rate in $start"; continue; fi
-    "$horse" orbit "$start" --follow 40 --set state.pitch_rate="$pitch_rate" --json \
-        > "$tmp/decay.json"
+    "$horse" orbit "$start" --follow 40 --fit-from 10 --set state.pitch_rate="$pitch_rate" \
+        --json > "$tmp/decay.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow from a disturbed start, exit $status"; continue; fi
-    python3 - "$tmp/decay.json" "$tmp/orbit.json" "$u" <<'EOF' && pass || failed=$((failed + 1))
-import json, math, sys
-f = json.load(open(sys.argv[1]))
-mu = json.load(open(sys.argv[2]))["max_modulus"]
-u = sys.argv[3]
-pts = [(c["cycle"], math.log(c["drift"])) for c in f["cycles"] if c["cycle"] >= 10 and c["drift"] > 0]
-n = len(pts)
-mk = sum(k for k, _ in pts) / n
-ml = sum(l for _, l in pts) / n
-slope = sum((k - mk) * (l - ml) for k, l in pts) / sum((k - mk) ** 2 for k, _ in pts)
-decay = math.exp(slope)
-print("%s m/s: a 0.002 rad/s pitch-rate disturbance decays by %.4f per cycle (cycles 10-40); "
-      "max_modulus %.4f; difference %+.4f" % (u, decay, mu, decay - mu))
-if not abs(decay - mu) <= 0.03:
-    print("FAILED: %s m/s: decay %.4f per cycle is not the dominant multiplier's %.4f within 0.03"
-          % (u, decay, mu))
-    sys.exit(1)
-EOF
+    decay_check "$tmp/decay.json" "$tmp/orbit.json" \
+        "a 0.002 rad/s pitch-rate disturbance (cycles 10-40)" && pass || failed=$((failed + 1))
+    # (f) Fig. 7 on the cycle: the stiff ground's cycle state with the soft ground under
+    # it (the section is in the air, so this is the paper's cut) approaches the soft
+    # ground's cycle at that cycle's dominant multiplier.
+    soft=(--set ground.k_z=698000 --set ground.k_x=698000)
+    "$horse" orbit "$gait" "${soft[@]}" --json > "$tmp/soft.json"
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit on the soft ground, exit $status"; continue; fi
+    "$horse" orbit "$start" "${soft[@]}" --follow 40 --json > "$tmp/cut.json"
+    status=$?
+    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow after the cut, exit $status"; continue; fi
+    decay_check "$tmp/cut.json" "$tmp/soft.json" \
+        "the Fig. 7 cut (964 -> 698 kN/m) made on the cycle (cycles 1-40)" \
+        && pass || failed=$((failed + 1))
 done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
