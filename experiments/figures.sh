@@ -150,11 +150,9 @@ add_job "disturb $DISTURB_GAIT" "$DATA/disturb/$DISTURB_GAIT/disturb_summary.csv
     "$HORSE disturb $GAIT_DIR/$DISTURB_GAIT.ini --out $DATA/disturb/$DISTURB_GAIT"
 fi
 # The work-precision study of the integrators (horse precision; docs/figures.md):
-# PRECISION_GAITS, gait stems, default gallop-5.2 and FIG_GAIT; a few minutes each.
-if [ -z "${PRECISION_GAITS:-}" ]; then
-    PRECISION_GAITS=gallop-5.2
-    [ "$FIG_GAIT" = gallop-5.2 ] || PRECISION_GAITS+=" $FIG_GAIT"
-fi
+# PRECISION_GAITS, gait stems, default gallop-5.2; 6-7 minutes of one core each (CI's
+# time: PRECISION_GAITS="gallop-5.2 gallop-6.8" adds the figures' gait).
+PRECISION_GAITS=${PRECISION_GAITS:-gallop-5.2}
 if [ $DATA_ONLY = 0 ]; then
     for s in $PRECISION_GAITS; do
         [ -f "$GAIT_DIR/$s.ini" ] || die "$GAIT_DIR/$s.ini (PRECISION_GAITS) does not exist"

@@ -6,7 +6,7 @@
 # 10 s. Set precision_gaits='gallop-5.2 gallop-6.8' (stems) with gnuplot -e.
 figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
-if (!exists("precision_gaits")) precision_gaits = 'gallop-5.2 gallop-6.8'
+if (!exists("precision_gaits")) precision_gaits = 'gallop-5.2'
 name = 'fig_precision'
 n_gaits = words(precision_gaits)
 
