@@ -49,8 +49,12 @@ threads=()
 # with that edge the 6.8 m/s search failed (docs/search.md).
 declare -A eval_time_at=([5.2]=30 [6.8]=30 [7.2]=30 [7.4]=30 [7.8]=30)
 declare -A generations_at=([5.2]=24 [6.8]=24 [7.2]=24 [7.4]=24 [7.8]=24)
+# At 7.8 m/s the hind angles too (the best 40-generation candidate of the narrower
+# range had hind2 at 0.877 of 0.9 rad).
 wide_fore="--gene gait.fore1_angle=-0.3:1.3 --gene gait.fore2_angle=-0.3:1.3"
-declare -A genes_at=([6.8]="$wide_fore" [7.2]="$wide_fore" [7.4]="$wide_fore" [7.8]="$wide_fore")
+wide_hind="--gene gait.hind1_angle=-0.3:1.3 --gene gait.hind2_angle=-0.3:1.3"
+declare -A genes_at=([6.8]="$wide_fore" [7.2]="$wide_fore" [7.4]="$wide_fore"
+                     [7.8]="$wide_hind $wide_fore")
 
 # Fixed across speeds, settled at the slowest one (ranges: docs/search.md).
 fixed_genes=(
