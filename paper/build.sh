@@ -64,11 +64,11 @@ mkdir -p "$B"
     awk -F, '/^# the branch ended/ { sub(/^# the branch ended /, ""); why = $0; next }
         /^#/ { next }
         !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-        { n++; v = $(c["mean_speed_m_per_s"]); m = $(c["max_modulus"])
+        { n++; v = $(c["mean_speed_m_per_s"]); m = $(c["max_modulus"]); u = $(c["u_m_per_s"])
           if (n == 1) { v0 = v; lo = m; hi = m } ; v1 = v
           if (m < lo) lo = m; if (m > hi) hi = m
           if (m >= 1) un = un (un ? ", " : "") sprintf("%.2f", v) }
-        END { if (why == "") why = "it reached the end of the range asked for"
+        END { if (why == "") why = sprintf("where the computation stopped, at U = %.2f m/s", u)
               gsub(/[_%&#$]/, "\\\\&", why)
               printf "\\newcommand{\\BranchPoints}{%d}\n", n
               printf "\\newcommand{\\BranchSpeedFrom}{%.2f}\n", v0

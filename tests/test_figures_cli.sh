@@ -100,6 +100,20 @@ printf 'point,u_m_per_s,period_s\n0,5.2,0.447\n1,oops,0.447\n' > "$work/bad-bran
 run 2 "continue --resume from a malformed branch" -- continue "$gait" "$g52" --out "$work/bad-branch.csv" --resume
 contains "$work/err" "bad-branch.csv" "continue --resume names the malformed branch file"
 if [ -e "$work/b.csv" ]; then fail "continue wrote a branch on bad input"; else pass; fi
+# A branch that ended is not computed again: --resume says so and exits 0 at once.
+{
+    printf 'point,u_m_per_s,mean_speed_m_per_s,period_s,stride_length_m,max_modulus,lead_re,lead_im,residual,newton_steps,jacobians'
+    for i in $(seq 1 26); do printf ',x0_%d' "$i"; done; printf '\n'
+    for k in 0 1; do
+        printf '%d,5.%d,5.2,0.447,2.3,0.8,-0.8,0.1,1e-7,3,1' "$k" "$((2 + k))"
+        for i in $(seq 1 26); do printf ',0.01'; done; printf '\n'
+    done
+    echo "# the branch ended after point 1: a test reason"
+} > "$work/ended.csv"
+cp "$work/ended.csv" "$work/ended-before.csv"
+run 0 "continue --resume on an ended branch" -- continue "$gait" "$g52" --from 5.2 --to 7.8 --out "$work/ended.csv" --resume
+contains "$work/out" "nothing to resume: the branch ended after point 1: a test reason" "continue --resume names why the branch ended"
+if cmp -s "$work/ended.csv" "$work/ended-before.csv"; then pass; else fail "continue --resume changed an ended branch"; fi
 
 # --- short real runs (2 s transient: the strides the search scores; few cycles)
 d="$work/data"
