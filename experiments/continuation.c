@@ -34,7 +34,7 @@ void usage_continue(FILE *f)
     fprintf(f,
             "usage: horse continue GAIT.ini GAIT.ini... --out BRANCH.csv [--from U] [--to U]\n"
             "                      [--step DS] [--points N] [--segments N] [--accuracy A]\n"
-            "                      [--transient S] [--resume] [--verbose]\n"
+            "                      [--transient S] [--max-iter N] [--resume] [--verbose]\n"
             "\n"
             "Follow the gallop's period-1 limit cycle across speed by pseudo-arclength\n"
             "continuation (docs/orbit.md). The family is the gait files given: they must\n"
@@ -69,6 +69,8 @@ void usage_continue(FILE *f)
             "                   Newton to 100 A in the state's units)\n"
             "  --transient S    simulated time before the first reference pass, s\n"
             "                   (default 20)\n"
+            "  --max-iter N     Newton steps a point, 1..100 (default 25: near a kink of\n"
+            "                   the family the chord steps converge only linearly)\n"
             "  --resume         continue the branch in --out from its last two points\n"
             "  --verbose        Newton progress on stderr\n"
             "  -h, --help       this text\n"
@@ -87,7 +89,7 @@ typedef struct cont_args {
     int n_gaits;
     const char *out;
     double from, to, step, accuracy, transient;
-    int from_set, to_set, points, segments, resume, verbose, help;
+    int from_set, to_set, points, segments, max_iter, resume, verbose, help;
 } cont_args;
 
 static int bad_usage(const char *fmt, const char *what)
@@ -105,6 +107,7 @@ static int parse_args(int argc, char **argv, cont_args *a)
     a->step = 0.1;
     a->points = 60;
     a->segments = 8;
+    a->max_iter = 25;
     a->accuracy = 1e-8;
     a->transient = 20.0;
     for (int i = 1; i < argc; i++) {
@@ -141,6 +144,9 @@ static int parse_args(int argc, char **argv, cont_args *a)
         } else if (cli_option_value(argc, argv, &i, "--segments", &v, &missing)) {
             if (missing || !cli_integer(v, 1, STRIDE_MAP_MAX_CUTS, &a->segments))
                 return bad_usage("--segments: '%s' is not a whole number in [1, 32]", v ? v : "");
+        } else if (cli_option_value(argc, argv, &i, "--max-iter", &v, &missing)) {
+            if (missing || !cli_integer(v, 1, 100, &a->max_iter))
+                return bad_usage("--max-iter: '%s' is not a whole number in [1, 100]", v ? v : "");
         } else if (cli_option_value(argc, argv, &i, "--accuracy", &v, &missing)) {
             if (missing || !cli_number(v, 1e-12, 1e-4, &a->accuracy))
                 return bad_usage("--accuracy: '%s' is not a number in [1e-12, 1e-4]", v ? v : "");
@@ -314,9 +320,9 @@ static void fill_point(branch_point *pt, double u, const double *x, double perio
 static const char *crossing_kind(const branch_point *p)
 {
     if (p->lead_im > 1e-9)
-        return "a complex pair (Neimark-Sacker: a torus, quasi-periodic gallop)";
-    return p->lead_re < 0 ? "a real multiplier through -1 (period doubling: a period-2 gallop)"
-                          : "a real multiplier through +1 (fold: the branch turns)";
+        return "a complex pair (the signature of a Neimark-Sacker bifurcation)";
+    return p->lead_re < 0 ? "a real multiplier beyond -1 (the signature of a period doubling)"
+                          : "a real multiplier beyond +1 (the signature of a fold)";
 }
 
 /* ------------------------------------------------------------ output */
@@ -614,6 +620,7 @@ int cmd_continue(int argc, char **argv)
     shoot_default_options(&b.o);
     b.o.log = a.verbose ? stderr : NULL;
     b.o.tol = 100 * a.accuracy;
+    b.o.max_iter = a.max_iter;
     b.o.fd_step = b.o.fd_time = 1e-5;
     b.o.stall_ratio = 0.5;
     b.o.final_jacobian = 1;

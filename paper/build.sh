@@ -65,7 +65,12 @@ mkdir -p "$B"
         /^#/ { next }
         !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
         { n++; v = $(c["mean_speed_m_per_s"]); m = $(c["max_modulus"]); u = $(c["u_m_per_s"])
+          re = $(c["lead_re"]); im = $(c["lead_im"])
           if (n == 1) { v0 = v; lo = m; hi = m } ; v1 = v
+          if (n > 1 && loss == "" && mp < 1 && m >= 1)
+              loss = sprintf("between the points at U = %.3f and %.3f m/s (mean speeds %.3f and %.3f m/s), where the largest modulus goes from %.3f to %.3f through %s", up, u, vp, v, mp, m,
+                             im > 1e-9 ? "a complex pair" : re < 0 ? "a real multiplier beyond $-1$" : "a real multiplier beyond $+1$")
+          up = u; vp = v; mp = m
           if (m < lo) lo = m; if (m > hi) hi = m
           if (m >= 1) un = un (un ? ", " : "") sprintf("%.2f", v) }
         END { if (why == "") why = sprintf("where the computation stopped, at U = %.2f m/s", u)
@@ -76,6 +81,7 @@ mkdir -p "$B"
               printf "\\newcommand{\\BranchModLow}{%.3f}\n", lo
               printf "\\newcommand{\\BranchModHigh}{%.3f}\n", hi
               printf "\\newcommand{\\BranchUnstable}{%s}\n", un ? un : "none"
+              printf "\\newcommand{\\BranchLoss}{%s}\n", loss ? loss : "nowhere: every point is below 1"
               printf "\\newcommand{\\BranchEnd}{%s}\n", why }' "$br"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
