@@ -69,7 +69,7 @@ void usage_continue(FILE *f)
             "                   Newton to 100 A in the state's units)\n"
             "  --transient S    simulated time before the first reference pass, s\n"
             "                   (default 20)\n"
-            "  --max-iter N     Newton steps a point, 1..100 (default 25: near a kink of\n"
+            "  --max-iter N     Newton steps a point, 1..100 (default 12; near a kink of\n"
             "                   the family the chord steps converge only linearly)\n"
             "  --resume         continue the branch in --out from its last two points\n"
             "  --verbose        Newton progress on stderr\n"
@@ -107,7 +107,7 @@ static int parse_args(int argc, char **argv, cont_args *a)
     a->step = 0.1;
     a->points = 60;
     a->segments = 8;
-    a->max_iter = 25;
+    a->max_iter = 12;
     a->accuracy = 1e-8;
     a->transient = 20.0;
     for (int i = 1; i < argc; i++) {
