@@ -7,7 +7,7 @@ load figdir.'/common.gp'
 if (!exists("branch")) branch = 'experiments/continuation/gallop-branch.csv'
 name = 'fig_continuation'
 
-# The last point: where the branch ends.
+# The last point: where the branch ended or the computation stopped.
 stats branch using 'mean_speed_m_per_s' nooutput
 last = STATS_records - 1
 eval cell_cmd(branch, last, 'mean_speed_m_per_s'); u_end = VALUE
@@ -39,7 +39,7 @@ do for [fmt in 'pdf png'] {
     set ylabel '|{/Symbol m}|_{max}'
     set yrange [0:1.2]
     set key bottom left
-    set label 1 'branch ends' at u_end, m_end offset 0.5, -1 left font ',6'
+    set label 1 'last point' at u_end, m_end offset -1, -1.5 right font ',6'
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
          branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus', \
          branch using 'mean_speed_m_per_s':(abs($7)) with lines lc rgb '#ef8a62' dt (2,2) title '|Re| of the leading one'
