@@ -154,9 +154,10 @@ add_test(NAME test_search
 set_tests_properties(test_search PROPERTIES LABELS "cli;search" TIMEOUT 120)
 
 # The committed gait table: each gait passes `horse check` and gallops 60 s.
-# The speeds whose gaits are committed; the table's goal is 5.0 5.2 5.6 6.0
-# 6.4 6.8 7.2 7.4 7.8 m/s (experiments/gaits.sh).
-set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4)
+# The speeds whose gaits are committed; the table's goal is the paper's 5.0 5.2
+# 5.6 6.0 6.4 6.8 7.2 7.4 7.8 m/s, with 7.6 m/s on the way to 7.8
+# (experiments/gaits.sh).
+set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6)
 add_test(NAME test_gaits
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_GAIT_SPEEDS})
@@ -259,3 +260,10 @@ add_test(NAME test_orbit
             --reference ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/results.csv $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_ORBIT_SPEEDS})
 set_tests_properties(test_orbit PROPERTIES LABELS "gaits;orbit" TIMEOUT 3600)
+
+# ctest -j runs the costliest tests first. A fresh clone has no measured times
+# (Testing/Temporary/CTestCostData.txt), so these are the seconds a 2-core
+# machine measured: without them the two longest tests start last.
+set_tests_properties(test_orbit PROPERTIES COST 330)
+set_tests_properties(test_bands PROPERTIES COST 310)
+set_tests_properties(test_gaits PROPERTIES COST 160)

@@ -308,13 +308,7 @@ static void fill_point(branch_point *pt, double u, const double *x, double perio
             pt->lead_im = fabs(r->im[j]);
             break;
         }
-    horse_state s0, e;
-    horse_result hr;
-    stride_map_unpack(&m->tmpl[0], x, &s0);
-    pt->speed = NAN;
-    if (horse_sim_advance(sim, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &hr) ==
-        HORSE_COMPLETED)
-        pt->speed = e.q[HQ_X] / period;
+    pt->speed = stride_map_mean_speed(m, sim, x, period);
 }
 
 static const char *crossing_kind(const branch_point *p)

@@ -3,7 +3,9 @@
 # agree. Reads GAIT_DIR, SPEEDS, FIG_GAIT and DISTURB_GAIT when set; sets:
 #
 #   PAPER_SPEEDS   the paper's nine speeds (m/s), the goal of the gait table
-#   SPEEDS         when unset: those of PAPER_SPEEDS whose gallop-U.ini is in GAIT_DIR
+#   TABLE_SPEEDS   the gait table's speeds: the paper's and 7.6 m/s, the step of the
+#                  search's chain to 7.8 m/s (experiments/gaits.sh)
+#   SPEEDS         when unset: those of TABLE_SPEEDS whose gallop-U.ini is in GAIT_DIR
 #   MISSING_SPEEDS those of PAPER_SPEEDS with no gait file (empty when SPEEDS was given)
 #   FIG_GAIT       when unset: gallop-6.8 (the paper's speed for Figs. 2-6), or, if the
 #                  table has no 6.8 m/s gait, the fastest gait of SPEEDS below 6.8 m/s
@@ -11,15 +13,18 @@
 #   GAIT_NOTE      a sentence naming every substitution, empty when there is none
 
 PAPER_SPEEDS="5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"
+TABLE_SPEEDS="5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8"
 GAIT_DIR=${GAIT_DIR:-experiments/gaits}
 MISSING_SPEEDS=""
 if [ -z "${SPEEDS:-}" ]; then
     SPEEDS=""
-    for _u in $PAPER_SPEEDS; do
+    for _u in $TABLE_SPEEDS; do
         if [ -f "$GAIT_DIR/gallop-$_u.ini" ]; then
             SPEEDS="${SPEEDS:+$SPEEDS }$_u"
         else
-            MISSING_SPEEDS="${MISSING_SPEEDS:+$MISSING_SPEEDS }$_u"
+            case " $PAPER_SPEEDS " in
+            *" $_u "*) MISSING_SPEEDS="${MISSING_SPEEDS:+$MISSING_SPEEDS }$_u" ;;
+            esac
         fi
     done
 fi

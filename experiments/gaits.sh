@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The gait search at every galloping speed of the paper (section 2.4.3):
-# experiments/gaits/gallop-U.ini for U = 5.0 ... 7.8 m/s. `make gaits` runs it.
+# experiments/gaits/gallop-U.ini for U = 5.0 ... 7.8 m/s, and 7.6 m/s, a step of
+# the chain the paper does not have: from 7.4 m/s no search found a 7.8 m/s gait
+# that passes (docs/search.md). `make gaits` runs it.
 #
 # The slowest speed comes first and also searches the parameters the paper
 # holds fixed across speeds (back and neck targets, the eq. 2 gains G_v, the
@@ -29,7 +31,7 @@ case $horse in /*) ;; *) horse=$PWD/$horse ;; esac
 # Relative paths, so the gait files' comments do not name this checkout.
 cd "$root"
 dir=experiments/gaits
-speeds=(5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8)
+speeds=(5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
 
 seed=${SEED:-1}
 eval_time=${EVAL_TIME:-14}
@@ -47,14 +49,14 @@ threads=()
 # gallop after 16 s. From 6.8 m/s the fore target angles may reach 1.3 rad: every
 # gait from 5.2 to 6.4 m/s put fore1 on the default range's edge (0.89-0.9 rad), and
 # with that edge the 6.8 m/s search failed (docs/search.md).
-declare -A eval_time_at=([5.2]=30 [6.8]=30 [7.2]=30 [7.4]=30 [7.8]=30)
-declare -A generations_at=([5.2]=24 [6.8]=24 [7.2]=24 [7.4]=24 [7.8]=24)
-# At 7.8 m/s the hind angles too (the best 40-generation candidate of the narrower
-# range had hind2 at 0.877 of 0.9 rad).
+declare -A eval_time_at=([5.2]=30 [6.8]=30 [7.2]=30 [7.4]=30 [7.6]=30 [7.8]=30)
+declare -A generations_at=([5.2]=24 [6.8]=24 [7.2]=24 [7.4]=24 [7.6]=24 [7.8]=24)
+# From 7.6 m/s the hind angles too (at 7.8 m/s the best 40-generation candidate of
+# the narrower range had hind2 at 0.877 of 0.9 rad).
 wide_fore="--gene gait.fore1_angle=-0.3:1.3 --gene gait.fore2_angle=-0.3:1.3"
 wide_hind="--gene gait.hind1_angle=-0.3:1.3 --gene gait.hind2_angle=-0.3:1.3"
 declare -A genes_at=([6.8]="$wide_fore" [7.2]="$wide_fore" [7.4]="$wide_fore"
-                     [7.8]="$wide_hind $wide_fore")
+                     [7.6]="$wide_hind $wide_fore" [7.8]="$wide_hind $wide_fore")
 
 # Fixed across speeds, settled at the slowest one (ranges: docs/search.md).
 fixed_genes=(

@@ -499,14 +499,7 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
                 a->tol, a->accuracy, res->message);
         goto done;
     }
-    /* Mean speed: the back pin's travel over one period. */
-    horse_state s0, e;
-    horse_result hr;
-    stride_map_unpack(&c->tmpl[0], x, &s0);
-    sol->speed = NAN;
-    if (horse_sim_advance(sim_fine, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &hr) ==
-        HORSE_COMPLETED)
-        sol->speed = e.q[HQ_X] / period;
+    sol->speed = stride_map_mean_speed(c, sim_fine, x, period);
     rc = HORSE_EXIT_OK;
 done:
     c->sim = NULL;

@@ -351,6 +351,18 @@ int stride_map_from_section(stride_map *c, const horse_state *section, double st
     return HORSE_EXIT_OK;
 }
 
+double stride_map_mean_speed(const stride_map *m, horse_sim *sim, const double *x,
+                             double period)
+{
+    horse_state s0, e;
+    horse_result r;
+    stride_map_unpack(&m->tmpl[0], x, &s0);
+    if (horse_sim_advance(sim, &s0, period, HORSE_UNTIL_TIME, &e, NULL, NULL, &r) !=
+        HORSE_COMPLETED)
+        return NAN;
+    return e.q[HQ_X] / period;
+}
+
 shoot_problem stride_map_problem(stride_map *m)
 {
     shoot_problem p = {m->m, m->dim, m->cut, flow, phase, m};

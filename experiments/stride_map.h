@@ -50,6 +50,12 @@ int stride_map_pack(const horse_state *s, double *v);
 void stride_map_unpack(const horse_state *tmpl, const double *v, horse_state *s);
 void stride_map_normalize(horse_state *s, double origin);
 
+/* The mean forward speed (m/s) over one period from the packed state x on
+ * the section: the back pin's travel on sim over `period` s. NAN if that run
+ * fails. */
+double stride_map_mean_speed(const stride_map *m, horse_sim *sim, const double *x,
+                             double period);
+
 /* Same discrete state (phases, contacts, debounces, clocks, flags); if not,
  * why says which. */
 int stride_map_same_mode(const horse_state *a, const horse_state *b, char *why, size_t n);

@@ -213,6 +213,24 @@ double stride_retraction_margin(const stride_record *r)
     return fmax(m, 0.0);
 }
 
+int stride_aerial_phases(const stride_record *r, double *gathered, double *second,
+                         double *hind_fore_gap)
+{
+    *gathered = *second = *hind_fore_gap = NAN;
+    if (!r->clean)
+        return -1;
+    /* One contact a limb: each lift-off is its touchdown plus its contact time. */
+    double off[LIMB_COUNT], last_off = 0.0;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        off[i] = r->touchdown_time[i] + r->contact_time[i];
+        last_off = fmax(last_off, off[i]);
+    }
+    *gathered = fmax(0.0, r->duration - last_off);
+    *second = fmax(0.0, r->aerial_time - *gathered);
+    *hind_fore_gap = r->touchdown_time[LIMB_FORE1] - fmax(off[LIMB_HIND1], off[LIMB_HIND2]);
+    return 0;
+}
+
 int stride_log_clean_count(const stride_log *log)
 {
     int n = 0;

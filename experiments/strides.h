@@ -74,6 +74,16 @@ int stride_log_sample(const horse_sample *s, void *log);
  * numerical error away). 0 for a stride that is not clean. */
 double stride_retraction_margin(const stride_record *r);
 
+/* The aerial phases of a clean stride (s): the gathered one, from the last
+ * lift-off to the next hind1 touchdown; the rest of its aerial time (a second
+ * aerial phase, all feet off in mid-stride); and the gap from both hind feet
+ * off to fore1's touchdown. A positive gap is the aerial phase between the
+ * hind and fore contacts of the paper's footnote 6; negative, the hind and
+ * fore contacts overlap by that much. Returns 0, or -1 (outputs NAN) for a
+ * stride that is not clean. */
+int stride_aerial_phases(const stride_record *r, double *gathered, double *second,
+                         double *hind_fore_gap);
+
 /* Number of clean strides among the closed ones. */
 int stride_log_clean_count(const stride_log *log);
 

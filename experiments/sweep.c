@@ -47,6 +47,8 @@ void usage_sweep(FILE *f)
             "  weights, and the largest |Fx| / Fz of each stance (Fz > 10 %% of body\n"
             "  weight): the friction coefficient the no-slip ground supplies;\n"
             "  the hip and shoulder work of each limb a cycle (+ thrust, - brake);\n"
+            "  the aerial phases: gathered, in mid-stride, and between hind and fore\n"
+            "  contacts (the paper's footnote 6);\n"
             "  the paper's stability test (footnote 5) and the clean cycles among the N.\n"
             "\n"
             "  --out FILE.csv      one row per gait (written to a temporary file, renamed)\n"
@@ -64,7 +66,12 @@ void usage_sweep(FILE *f)
             "cost_of_transport, horse_cost_of_transport, co_match_horse_j_per_n,\n"
             "k_leg_n_per_m, k_leg_sd_n_per_m, stance_legs_at_fmax, f_max_bw, k_vert_n_per_m,\n"
             "penetration_cm, max_penetration_cm, peak_fz_L_bw, max_peak_fz_bw, friction_L,\n"
-            "max_friction, work_hip_L_j, body_mass_kg (L: hind1 hind2 fore1 fore2).\n"
+            "max_friction, work_hip_L_j, body_mass_kg (L: hind1 hind2 fore1 fore2);\n"
+            "over the clean cycles: aerial_gathered_s (last lift-off to the next hind1\n"
+            "touchdown), aerial_second_s (the rest of the aerial time: all feet off in\n"
+            "mid-stride), hind_fore_gap_s and max_hind_fore_gap_s (fore1's touchdown\n"
+            "minus the moment both hind feet are off: > 0 is the aerial phase between\n"
+            "hind and fore contacts of the paper's footnote 6, < 0 their overlap).\n"
             "\n"
             "exit status: 0 done, 2 bad input, 3 a horse fell before N cycles, 4 fewer than\n"
             "N cycles within --time, 1 other failure, 130 interrupted.\n",
@@ -165,6 +172,8 @@ typedef struct sweep_row {
     double p_apex, p_pitch, p_speed;
     double frequency, duration_sd, stride_length, leg_length, relative_stride, froude, alexander;
     double contact_time, contact_limb[LIMB_COUNT], aerial_time;
+    /* s, over the clean cycles (stride_aerial_phases); NAN if none */
+    double aerial_gathered, aerial_second, hind_fore_gap, max_hind_fore_gap;
     double co_table1, cot, cot_horse, co_match;
     double k_leg, k_leg_sd, stance_legs, f_max_bw, k_vert;
     double penetration, max_penetration;                 /* m */
@@ -269,7 +278,7 @@ static int measure(const sweep_args *a, const char *gait, sweep_row *row, char *
         row->stable = rep.stable && rep.clean_cycles == n;
     }
     double time = 0, length = 0, sq = 0, k_sum = 0, k_sq = 0, legs = 0, fsum = 0, kv = 0;
-    int k_n = 0, kv_n = 0;
+    int k_n = 0, kv_n = 0, n_clean = 0;
     row->max_peak_fz = row->max_friction = 0;
     for (int k = first; k < first + n; k++) {
         const stride_record *r = &rec.log->strides[k];
@@ -288,6 +297,14 @@ static int measure(const sweep_args *a, const char *gait, sweep_row *row, char *
         }
         row->contact_time += tc / n;
         row->aerial_time += r->aerial_time / n;
+        double ag, as, gap;
+        if (stride_aerial_phases(r, &ag, &as, &gap) == 0) {
+            row->aerial_gathered += ag;
+            row->aerial_second += as;
+            row->hind_fore_gap += gap;
+            row->max_hind_fore_gap = n_clean ? fmax(row->max_hind_fore_gap, gap) : gap;
+            n_clean++;
+        }
         row->penetration += r->max_penetration / n;
         row->max_penetration = fmax(row->max_penetration, r->max_penetration);
         double f, dl, dy;
@@ -305,6 +322,14 @@ static int measure(const sweep_args *a, const char *gait, sweep_row *row, char *
                 kv_n++;
             }
         }
+    }
+    if (n_clean > 0) {
+        row->aerial_gathered /= n_clean;
+        row->aerial_second /= n_clean;
+        row->hind_fore_gap /= n_clean;
+    } else {
+        row->aerial_gathered = row->aerial_second = row->hind_fore_gap = NAN;
+        row->max_hind_fore_gap = NAN;
     }
     row->mean_speed = length / time;
     row->frequency = n / time;
@@ -361,7 +386,8 @@ static void write_header(FILE *f)
     fputs(",max_friction", f);
     for (int i = 0; i < LIMB_COUNT; i++)
         fprintf(f, ",work_hip_%s_j", limb_name[i]);
-    fputs(",body_mass_kg\n", f);
+    fputs(",body_mass_kg,aerial_gathered_s,aerial_second_s,hind_fore_gap_s,"
+          "max_hind_fore_gap_s\n", f);
 }
 
 static void write_row(FILE *f, const sweep_row *r)
@@ -390,6 +416,10 @@ static void write_row(FILE *f, const sweep_row *r)
     for (int i = 0; i < LIMB_COUNT; i++)
         num(f, r->work_hip[i]);
     num(f, r->mass);
+    num(f, r->aerial_gathered);
+    num(f, r->aerial_second);
+    num(f, r->hind_fore_gap);
+    num(f, r->max_hind_fore_gap);
     fputc('\n', f);
 }
 

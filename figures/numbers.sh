@@ -79,6 +79,9 @@ END {
     defspan("Froude", "froude", 1, "%.2f")
     defspan("Contact", "contact_time_s", 1000, "%.0f")
     defspan("Aerial", "aerial_time_s", 1000, "%.0f")
+    defspan("AerialGathered", "aerial_gathered_s", 1000, "%.0f")
+    defspan("AerialSecond", "aerial_second_s", 1000, "%.0f")
+    defspan("HindForeGap", "hind_fore_gap_s", 1000, "%+.0f")
 
     defspan("Kleg", "k_leg_n_per_m", 0.001, "%.1f")
     defspan("Kvert", "k_vert_n_per_m", 0.001, "%.1f")

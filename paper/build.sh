@@ -30,7 +30,7 @@ for f in tables/table_params.tex tables/table_gaits.tex tables/table_mechanics.t
     tables/table_cost.tex tables/table_ground.tex tables/table_onsets.tex tables/gaits.csv \
     tables/table_robustness.tex \
     fig2_hind1_aerial.pdf fig3_hind.pdf fig4_hind_fore.pdf fig5_fore.pdf fig6_sequence.pdf \
-    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf fig_robustness.pdf fig_continuation.pdf; do
+    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf fig_robustness.pdf fig_continuation.pdf fig_aerial.pdf; do
     [ -f "$OUT/$f" ] || missing+=("$OUT/$f")
 done
 if [ ${#missing[@]} -gt 0 ]; then
