@@ -82,6 +82,17 @@ END {
     defspan("AerialGathered", "aerial_gathered_s", 1000, "%.0f")
     defspan("AerialSecond", "aerial_second_s", 1000, "%.0f")
     defspan("HindForeGap", "hind_fore_gap_s", 1000, "%+.0f")
+    # A least-squares line of the gap against mean speed over the gaits from 6 m/s up
+    # (below it the gap is flat): its slope and the speed where it would reach 0.
+    sn = sx = sy = sxx = sxy = 0
+    for (g = 1; g <= ng; g++) {
+        x = val[g, "mean_speed_m_s"]; y = val[g, "hind_fore_gap_s"]
+        if (isnan(x) || isnan(y) || x < 6) continue
+        sn++; sx += x; sy += y; sxx += x * x; sxy += x * y
+    }
+    slope = (sn >= 2 && sn * sxx - sx * sx > 0) ? (sn * sxy - sx * sy) / (sn * sxx - sx * sx) : "nan"
+    def("HindForeGapSlope", slope == "nan" ? "--" : sprintf("%.0f", 1000 * slope))
+    def("HindForeGapZero", (slope == "nan" || slope <= 0) ? "--" : sprintf("%.0f", (sx - sy / slope) / sn))
 
     defspan("Kleg", "k_leg_n_per_m", 0.001, "%.1f")
     defspan("Kvert", "k_vert_n_per_m", 0.001, "%.1f")
