@@ -228,6 +228,21 @@ static void test_strides(void)
         CHECK_NEAR(r->max_penetration, 0.002, 1e-12, "penetration");
         CHECK_NEAR(r->work_hip[LIMB_FORE1], 10.0 * T_STRIDE, 0.011, "hip work in the cycle");
     }
+    /* The aerial phases of the logged clean strides: hind2 off at td_h2 + 0.1 s,
+     * after fore1's touchdown at 0.08 s; all the aerial time is the gathered phase. */
+    for (int k = 0; k < log->count && k < NS; k++) {
+        double ag, as, gap;
+        int rc = stride_aerial_phases(&log->strides[k], &ag, &as, &gap);
+        CHECK(rc == (want_clean[k] ? 0 : -1), "stride %d: stride_aerial_phases returns %d", k, rc);
+        if (rc != 0) {
+            CHECK(isnan(ag) && isnan(as) && isnan(gap), "stride %d: NAN when not clean", k);
+            continue;
+        }
+        double td_h2 = variants[k] == HIND2_WITH_FORE1 ? 0.0805 : 0.04;
+        CHECK_NEAR(ag, T_STRIDE - 0.22, 1e-12, "gathered aerial phase");
+        CHECK_NEAR(as, 0.0, 1e-12, "no aerial phase in mid-stride");
+        CHECK_NEAR(gap, 0.08 - (td_h2 + 0.10), 1e-12, "hind-fore gap (an overlap)");
+    }
     if (log->count == NS) {
         const stride_record *r = log->strides;
         CHECK(r[0].n_touchdowns[LIMB_FORE1] == 1, "one fore1 touchdown");
@@ -252,8 +267,32 @@ static void test_strides(void)
     free(log);
 }
 
+/* A fast stride drawn by hand: hind2 lifts off (0.12 s) before fore1 lands
+ * (0.15 s), the aerial phase of the paper's footnote 6, and all feet are off
+ * again from fore1's lift-off (0.25 s) to fore2's touchdown (0.30 s). */
+static void test_aerial_phases(void)
+{
+    stride_record r;
+    memset(&r, 0, sizeof r);
+    r.duration = 0.45;
+    r.clean = 1;
+    const double td[LIMB_COUNT] = { 0.0, 0.02, 0.15, 0.30 };
+    const double tc[LIMB_COUNT] = { 0.10, 0.10, 0.10, 0.08 };
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        r.touchdown_time[i] = td[i];
+        r.contact_time[i] = tc[i];
+    }
+    r.aerial_time = (0.15 - 0.12) + (0.30 - 0.25) + (0.45 - 0.38);
+    double ag, as, gap;
+    CHECK(stride_aerial_phases(&r, &ag, &as, &gap) == 0, "a clean stride is measured");
+    CHECK_NEAR(ag, 0.07, 1e-12, "gathered: fore2 off at 0.38 s to the end");
+    CHECK_NEAR(as, 0.08, 1e-12, "the rest of the aerial time is in mid-stride");
+    CHECK_NEAR(gap, 0.03, 1e-12, "hind2 off at 0.12 s, fore1 on at 0.15 s");
+}
+
 int main(void)
 {
+    test_aerial_phases();
     test_classify();
     test_by_hand();
     test_strides();
