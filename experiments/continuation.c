@@ -430,6 +430,22 @@ typedef struct branch_run {
     double x[STRIDE_MAP_MAX_CUTS * SHOOT_MAX_DIM];
 } branch_run;
 
+/* The Jacobian storage for the current map: made when there is none, made
+ * anew when renew (a segment's dimension changed). */
+static int jacobian_for_map(branch_run *b, int renew)
+{
+    if (b->J && !renew)
+        return HORSE_EXIT_OK;
+    shoot_jacobian_free(b->J);
+    shoot_problem p = stride_map_problem(&b->ctx.map);
+    b->J = shoot_jacobian_new(&p);
+    if (!b->J) {
+        fprintf(stderr, "horse continue: out of memory\n");
+        return HORSE_EXIT_FAILURE;
+    }
+    return HORSE_EXIT_OK;
+}
+
 /* A new map through the cuts from a section state x0 at parameter u: the
  * templates and guess x from one pass; the Jacobian storage renewed when a
  * segment's dimension changed. */
@@ -444,16 +460,7 @@ static int remap(branch_run *b, const double *x0, double u, double period)
     int rc = stride_map_from_section(m, &sec, period, b->x);
     if (rc != HORSE_EXIT_OK)
         return rc;
-    if (!b->J || memcmp(old_dim, m->dim, sizeof old_dim) != 0) {
-        shoot_jacobian_free(b->J);
-        shoot_problem p = stride_map_problem(m);
-        b->J = shoot_jacobian_new(&p);
-        if (!b->J) {
-            fprintf(stderr, "horse continue: out of memory\n");
-            return HORSE_EXIT_FAILURE;
-        }
-    }
-    return HORSE_EXIT_OK;
+    return jacobian_for_map(b, memcmp(old_dim, m->dim, sizeof old_dim) != 0);
 }
 
 /* The first point: the member's own orbit at u, from its start. With
@@ -481,12 +488,10 @@ static int first_point(branch_run *b, double u, branch_point *pt)
     horse_sim_destroy(fast);
     if (rc != HORSE_EXIT_OK || !pt)
         return rc;
+    rc = jacobian_for_map(b, 1);
+    if (rc != HORSE_EXIT_OK)
+        return rc;
     shoot_problem p = stride_map_problem(m);
-    b->J = shoot_jacobian_new(&p);
-    if (!b->J) {
-        fprintf(stderr, "horse continue: out of memory\n");
-        return HORSE_EXIT_FAILURE;
-    }
     shoot_result r;
     if (shoot_solve(&p, &b->o, b->J, b->x, &period, &r)) {
         fprintf(stderr, "horse continue: %s: no periodic orbit to start from: %s\n",

@@ -31,7 +31,9 @@ case $horse in /*) ;; *) horse=$PWD/$horse ;; esac
 # Relative paths, so the gait files' comments do not name this checkout.
 cd "$root"
 dir=experiments/gaits
-speeds=(5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
+# The table's speeds, as the figures and bands know them (TABLE_SPEEDS).
+# shellcheck disable=SC2207 # a list of plain numbers
+speeds=($(. experiments/figure_gaits.sh && echo "$TABLE_SPEEDS"))
 
 seed=${SEED:-1}
 eval_time=${EVAL_TIME:-14}
