@@ -142,7 +142,7 @@ for u in "${speeds[@]}"; do
                 echo "gaits: $u m/s does NOT pass (horse check after 5 s and 40 s, 2 % of its speed) after $g generations; going on" >&2
                 break
             fi
-            g=$((g + extend))
+            g=$((g + extend > max_generations ? max_generations : g + extend))
         done
     fi
     [ "$before" != "$(gait_text "$out")" ] && base_changed=1
