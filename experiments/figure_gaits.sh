@@ -1,6 +1,7 @@
 # Which gaits the figures, the report and the tolerance bands use. Sourced (bash) by
 # experiments/figures.sh, paper/build.sh and tests/test_bands.sh, so that all three
-# agree, and by experiments/gaits.sh for the speeds it searches. Reads GAIT_DIR, SPEEDS, FIG_GAIT and DISTURB_GAIT when set; sets:
+# agree, and by experiments/gaits.sh for the speeds it searches. Reads GAIT_DIR,
+# SPEEDS, FIG_GAIT and DISTURB_GAIT when set; sets:
 #
 #   PAPER_SPEEDS   the paper's nine speeds (m/s), the goal of the gait table
 #   TABLE_SPEEDS   the gait table's speeds: the paper's and 7.6 m/s, the step of the
