@@ -484,7 +484,7 @@ static int first_point(branch_run *b, double u, branch_point *pt)
     stride_map *m = &b->ctx.map;
     double period, delta;
     set_speed(&b->ctx, u);
-    int rc = stride_map_reference(m, fast, b->a->transient, b->x, &period, &delta);
+    int rc = stride_map_reference(m, fast, b->a->transient, 1, b->x, &period, &delta);
     horse_sim_destroy(fast);
     if (rc != HORSE_EXIT_OK || !pt)
         return rc;

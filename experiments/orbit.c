@@ -24,7 +24,8 @@ void usage_orbit(FILE *f)
 {
     fprintf(f,
             "usage: horse orbit GAIT.ini [--segments N] [--tol X] [--accuracy A]\n"
-            "                   [--coarse-accuracy A] [--transient S] [--max-iter N] [--fd-step H]\n"
+            "                   [--coarse-accuracy A] [--transient S] [--average N] [--max-iter N]\n"
+            "                   [--fd-step H]\n"
             "                   [--write-start OUT.ini] [--set section.key=value]...\n"
             "                   [--json] [--verbose]\n"
             "       horse orbit GAIT.ini --follow N [--fit-from K] [--accuracy A] [--set ...]\n"
@@ -56,6 +57,10 @@ void usage_orbit(FILE *f)
             "                      events located to A / 100 s)\n"
             "  --coarse-accuracy A accuracy of the first stage (default 1e-8)\n"
             "  --transient S       simulated time before the reference pass, s (default 20)\n"
+            "  --average N         start Newton from the mean of N consecutive strides'\n"
+            "                      section states (default 1: one stride). For a gallop\n"
+            "                      whose strides alternate around an unstable cycle, the\n"
+            "                      mean is near that cycle where one stride is not\n"
             "  --max-iter N        Newton steps per stage (default 10)\n"
             "  --fd-step H         finite-difference step of the final stage, state units\n"
             "                      and s (default 1e-5, as the first stage)\n"
@@ -88,7 +93,7 @@ typedef struct orbit_args {
     const char *write_start;
     const char *sets[MAX_SETS];
     int n_sets;
-    int segments, max_iter, follow, fit_from;
+    int segments, max_iter, follow, fit_from, average;
     double tol, accuracy, coarse_accuracy, transient, fd_step;
     int json, verbose, help;
 } orbit_args;
@@ -108,6 +113,7 @@ static void default_args(orbit_args *a)
     a->segments = 8;
     a->max_iter = 10;
     a->fit_from = 1;
+    a->average = 1;
     a->tol = 1e-8;
     a->accuracy = ORBIT_ACCURACY;
     a->coarse_accuracy = 1e-8;
@@ -144,6 +150,11 @@ static int parse_args(int argc, char **argv, orbit_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_integer(v, 1, 100, &a->max_iter))
                 return bad_usage("--max-iter: '%s' is not a whole number in [1, 100]", v);
+        } else if (cli_option_value(argc, argv, &i, "--average", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_integer(v, 1, 1000, &a->average))
+                return bad_usage("--average: '%s' is not a whole number in [1, 1000]", v);
         } else if (cli_option_value(argc, argv, &i, "--follow", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
@@ -449,7 +460,7 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
     c->m = a->segments;
     c->sim = sim_coarse;
     c->cmd = "horse orbit";
-    rc = stride_map_reference(c, sim_fast, a->transient, x, &period, &sol->delta);
+    rc = stride_map_reference(c, sim_fast, a->transient, a->average, x, &period, &sol->delta);
     if (rc != HORSE_EXIT_OK)
         goto done;
 
@@ -533,6 +544,10 @@ int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy
     default_args(&a);
     a.gait = gait;
     a.accuracy = accuracy;
+    /* From 6.4 m/s the gaits circle an unstable cycle (docs/orbit.md): one
+     * stride is too far from it for Newton, the mean of 40 is near enough. */
+    a.transient = ORBIT_REGRESS_TRANSIENT;
+    a.average = ORBIT_REGRESS_AVERAGE;
     a.coarse_accuracy = fmax(accuracy, 1e-8);
     /* The residual reaches about 20 times the accuracy (docs/orbit.md): at
      * 1e-9 the default 1e-8 is out of reach. */

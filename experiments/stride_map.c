@@ -204,13 +204,44 @@ static int sim_failure(const stride_map *c, const char *what, int status, const 
     return status == HORSE_FELL ? HORSE_EXIT_FELL : HORSE_EXIT_FAILURE;
 }
 
+/* One stride on c->sim from a hind1 touchdown state: the next hind1
+ * touchdown (*next), the stride's events (*ev) and the start of hind1's last
+ * retraction before that touchdown (*t_ret). Returns a horse exit status. */
+static int one_stride(const stride_map *c, const horse_state *td, horse_state *next,
+                      event_log *ev, double *t_ret)
+{
+    horse_result r;
+    ev->n = 0;
+    int st = horse_sim_advance(c->sim, td, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, next,
+                               log_event, ev, &r);
+    if (st == HORSE_COMPLETED) {
+        say(c, "no hind1 touchdown within %g s of the one at t = %.4f s: not a gallop\n",
+            STRIDE_LIMIT, td->t);
+        return HORSE_EXIT_FAILURE;
+    }
+    if (st != HORSE_STOPPED)
+        return sim_failure(c, "the reference pass", st, &r);
+    *t_ret = -1;
+    for (int k = 0; k < ev->n; k++)
+        if (ev->kind[k] == HORSE_EV_RETRACT && ev->limb[k] == LIMB_HIND1)
+            *t_ret = ev->t[k];
+    if (*t_ret < 0) {
+        say(c, "hind1 did not retract before its touchdown at t = %.4f s: "
+               "not a clean gallop stride\n", next->t);
+        return HORSE_EXIT_FAILURE;
+    }
+    return HORSE_EXIT_OK;
+}
+
 /* From the gait's start: the transient (at the gait's own accuracy), then
- * two hind1 touchdowns at the coarse accuracy; the section a few ms before
- * hind1 starts retracting for the second (so a run from the section sees
- * the whole stride, retraction included); cuts placed away from events; the
- * templates and the guess. */
-int stride_map_reference(stride_map *c, horse_sim *fast, double transient, double *x,
-                         double *period, double *delta_out)
+ * hind1 touchdowns at the coarse accuracy; the section a few ms before hind1
+ * starts retracting for the second (so a run from the section sees the
+ * whole stride, retraction included). With average > 1 the section state is
+ * the mean of that stride's and the next average - 1 strides' states the
+ * same time before hind1 retracts (clocks alike, so the mean is a state of
+ * the same mode). Then the cuts, templates and guess from it. */
+int stride_map_reference(stride_map *c, horse_sim *fast, double transient, int average,
+                         double *x, double *period, double *delta_out)
 {
     horse_state s, e, td1;
     horse_result r;
@@ -232,30 +263,15 @@ int stride_map_reference(stride_map *c, horse_sim *fast, double transient, doubl
     if (st != HORSE_STOPPED)
         return sim_failure(c, "the reference pass", st, &r);
     static event_log ev;
-    ev.n = 0;
-    st = horse_sim_advance(c->sim, &td1, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e,
-                           log_event, &ev, &r);
-    if (st == HORSE_COMPLETED) {
-        say(c, "no second hind1 touchdown within %g s: not a gallop\n",
-                STRIDE_LIMIT);
-        return HORSE_EXIT_FAILURE;
-    }
-    if (st != HORSE_STOPPED)
-        return sim_failure(c, "the reference pass", st, &r);
+    double t_ret;                /* hind1's last retraction start before the touchdown e */
+    rc = one_stride(c, &td1, &e, &ev, &t_ret);
+    if (rc != HORSE_EXIT_OK)
+        return rc;
     double t_td2 = e.t, stride = e.t - td1.t;
-    double t_ret = -1;           /* hind1's last retraction start before t_td2 */
-    for (int k = 0; k < ev.n; k++)
-        if (ev.kind[k] == HORSE_EV_RETRACT && ev.limb[k] == LIMB_HIND1)
-            t_ret = ev.t[k];
-    if (t_ret < 0) {
-        say(c, "hind1 did not retract before its touchdown at t = %.4f s: "
-                        "not a clean gallop stride\n", t_td2);
-        return HORSE_EXIT_FAILURE;
-    }
 
     /* The section: a few ms before that retraction, clear of events. */
     const double leads[] = {3e-3, 2e-3, 4e-3, 5e-3, 6e-3, 8e-3, 1.5e-3, 10e-3, 12e-3, 15e-3};
-    double delta = -1;
+    double delta = -1, lead = 0;
     for (size_t i = 0; i < sizeof leads / sizeof leads[0]; i++) {
         double ts = t_ret - leads[i];
         int clear = 1;
@@ -264,6 +280,7 @@ int stride_map_reference(stride_map *c, horse_sim *fast, double transient, doubl
                 clear = 0;
         if (clear) {
             delta = t_td2 - ts;
+            lead = leads[i];
             break;
         }
     }
@@ -276,6 +293,40 @@ int stride_map_reference(stride_map *c, horse_sim *fast, double transient, doubl
     st = horse_sim_advance(c->sim, &td1, stride - delta, HORSE_UNTIL_TIME, &sec, NULL, NULL, &r);
     if (st != HORSE_COMPLETED)
         return sim_failure(c, "the reference pass", st, &r);
+
+    if (average > 1) {
+        static double sum[SHOOT_MAX_DIM], v[SHOOT_MAX_DIM];
+        horse_state tmpl = sec, td = e, next, sk;
+        stride_map_normalize(&tmpl, STRIDE_MAP_T0);
+        int n = stride_map_pack(&sec, sum);
+        double sum_delta = delta, sum_stride = stride;
+        for (int k = 1; k < average; k++) {
+            rc = one_stride(c, &td, &next, &ev, &t_ret);
+            if (rc != HORSE_EXIT_OK)
+                return rc;
+            st = horse_sim_advance(c->sim, &td, t_ret - lead - td.t, HORSE_UNTIL_TIME, &sk,
+                                   NULL, NULL, &r);
+            if (st != HORSE_COMPLETED)
+                return sim_failure(c, "the reference pass", st, &r);
+            char why[160];
+            if (!stride_map_same_mode(&tmpl, &sk, why, sizeof why)) {
+                say(c, "stride %d of the average: the section's discrete state differs "
+                       "(%s)\n", k + 1, why);
+                return HORSE_EXIT_FAILURE;
+            }
+            stride_map_pack(&sk, v);
+            for (int i = 0; i < n; i++)
+                sum[i] += v[i];
+            sum_delta += next.t - sk.t;
+            sum_stride += next.t - td.t;
+            td = next;
+        }
+        for (int i = 0; i < n; i++)
+            sum[i] /= average;
+        stride_map_unpack(&tmpl, sum, &sec);
+        delta = sum_delta / average;
+        stride = sum_stride / average;
+    }
     horse_sample smp;
     horse_sim_describe(c->sim, &sec, &smp);
     c->section_height = smp.foot_z[LIMB_HIND1];

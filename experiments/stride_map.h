@@ -29,13 +29,15 @@ typedef struct stride_map {
 /* The shooting problem on m (flow and phase condition read m). */
 shoot_problem stride_map_problem(stride_map *m);
 
-/* From the gait's initial state: `transient` s on `fast`, then two hind1
+/* From the gait's initial state: `transient` s on `fast`, then hind1
  * touchdowns on m->sim. Chooses the section (hind1 foot height a few ms before
- * hind1 retracts) and then does what stride_map_from_section does. m->cmd,
+ * hind1 retracts) and then does what stride_map_from_section does. With
+ * average > 1 the section state is the mean over that many strides (a guess
+ * near a cycle that the gallop circles rather than settles on). m->cmd,
  * m->sim and m->m must be set. Returns a horse exit status, with a message on
  * stderr; *delta is the time from the section to hind1's touchdown (s). */
-int stride_map_reference(stride_map *m, horse_sim *fast, double transient, double *x,
-                         double *period, double *delta);
+int stride_map_reference(stride_map *m, horse_sim *fast, double transient, int average,
+                         double *x, double *period, double *delta);
 
 /* From a state on the section (m->section_height set): one period of m->sim
  * from it, cuts placed clear of its events, the templates and the guess x

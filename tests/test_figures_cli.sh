@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command-line checks of the figure and table subcommands (phases, sequence, disturb,
-# sweep, cut, table, continue) and of experiments/figures.sh: help, bad input (exit 2), outputs
+# sweep, cut, table, continue, orbit) and of experiments/figures.sh: help, bad input (exit 2), outputs
 # written whole (no temporary file left), short real runs on a committed gait.
 # usage: tests/test_figures_cli.sh PATH/TO/horse
 # Ends with a line "N passed, M failed"; exit status 0 only if M is 0.
@@ -114,6 +114,18 @@ cp "$work/ended.csv" "$work/ended-before.csv"
 run 0 "continue --resume on an ended branch" -- continue "$gait" "$g52" --from 5.2 --to 7.8 --out "$work/ended.csv" --resume
 contains "$work/out" "nothing to resume: the branch ended after point 1: a test reason" "continue --resume names why the branch ended"
 if cmp -s "$work/ended.csv" "$work/ended-before.csv"; then pass; else fail "continue --resume changed an ended branch"; fi
+
+# --- horse orbit: bad input is refused before any simulation
+run 0 "orbit --help" -- orbit --help
+contains "$work/out" "--average N" "orbit --help documents --average"
+run 2 "orbit with --average 0" -- orbit "$gait" --average 0
+contains "$work/err" "--average: '0'" "orbit names the bad --average"
+run 2 "orbit with an unknown option" -- orbit "$gait" --frobnicate
+contains "$work/err" "--frobnicate" "orbit names the unknown option"
+run 2 "orbit with a missing gait file" -- orbit "$work/none.ini"
+contains "$work/err" "none.ini" "orbit names the missing gait file"
+run 2 "orbit --follow with --write-start" -- orbit "$gait" --follow 3 --write-start "$work/s.ini"
+if [ -e "$work/s.ini" ]; then fail "orbit wrote a start file on bad input"; else pass; fi
 
 # --- short real runs (2 s transient: the strides the search scores; few cycles)
 d="$work/data"
