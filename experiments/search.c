@@ -33,6 +33,8 @@
 /* Fitness. */
 #define TRANSIENT 2.0            /* s, strides that start earlier are not scored */
 #define MARGIN_SCALE 0.02       /* s, retraction margin worth the full bonus of 1 */
+#define STEADY_SCALE 0.01       /* s, stride-duration s.d. at which the steadiness bonus is 0 */
+#define STEADY_MIN_STRIDES 4    /* strides in the second half for a steadiness value */
 #define SPEED_TOLERANCE 0.02     /* relative speed error that costs nothing */
 #define SPEED_PENALTY 10.0       /* w = 1 / (1 + this * (error - tolerance)) */
 #define EVAL_OUTPUT_INTERVAL 0.004 /* s, sample spacing while scoring */
@@ -59,7 +61,7 @@ void usage_search(FILE *f)
     fprintf(f,
             "usage: horse search --speed U --out GAIT.ini [--base BASE.ini] [--seed N]\n"
             "                    [--threads N] [--population P] [--generations G]\n"
-            "                    [--eval-time S] [--gene section.key=min:max]...\n"
+            "                    [--eval-time S] [--steady W] [--gene section.key=min:max]...\n"
             "                    [--resume] [--quiet]\n"
             "\n"
             "Search the gait parameters for a clean gallop at U m/s with a genetic\n"
@@ -79,12 +81,14 @@ void usage_search(FILE *f)
             "  --generations G     generations, the first (random) one included\n"
             "                      (default 30)\n"
             "  --eval-time S       simulated seconds per candidate, (0, 10000] (default 10)\n"
+            "  --steady W          add W D to the fitness sum (default 0: no such term),\n"
+            "                      D below\n"
             "  --gene S.K=MIN:MAX  search this gait-file key (a real number) within\n"
             "                      [MIN, MAX]; repeatable; replaces the range of a default\n"
             "                      gene of the same key (`horse params` lists the keys)\n"
             "  --resume            continue from GAIT.ini.ckpt up to G generations; refused\n"
             "                      if it was made with another seed, speed, population,\n"
-            "                      eval time, gene set or base\n"
+            "                      eval time, steadiness weight, gene set or base\n"
             "  --quiet             no progress and no summary line\n"
             "  -h, --help          this text\n"
             "\n"
@@ -95,13 +99,17 @@ void usage_search(FILE *f)
             "\n"
             "Fitness of a candidate, run for S seconds (stopped at a fall), sampled every\n"
             "4 ms:\n"
-            "  fitness = (C + T / S + M) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
+            "  fitness = (C + T / S + M + W D) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
             "  C  clean strides (each limb one touchdown, from retraction, in gallop\n"
             "     order) that start at t >= 2 s\n"
             "  T  time survived (S if it did not fall)\n"
             "  M  min(1, m / 20 ms), m the smallest retraction margin (retraction\n"
             "     start to touchdown, over limbs and the strides after 2 s; 0 if one\n"
             "     of them is not clean)\n"
+            "  D  max(0, 1 - d / 10 ms), d the standard deviation of the durations of\n"
+            "     the strides that start in the second half of the run (0 if it has\n"
+            "     fewer than 4): a gallop whose strides alternate long and short, as\n"
+            "     around an unstable cycle (docs/orbit.md), scores less than a steady one\n"
             "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
             "     whole run if it ended before 2.5 s)\n"
             "A clean stride is worth 1, a run without a fall 1 and a 20 ms margin 1 (it\n"
@@ -221,6 +229,7 @@ typedef struct search {
     horse_config base;          /* gait.speed = U */
     double base_speed;          /* m/s, the base file's own gait.speed */
     double speed, eval_time;
+    double steady;              /* weight W of the steadiness term (0: none) */
     uint64_t seed;
     int population, generations;
     gene genes[MAX_GENES];
@@ -310,6 +319,29 @@ static double body_weight(horse_sim *sim, const horse_config *c)
     return m.total_mass * c->body.gravity;
 }
 
+/* The steadiness D of the fitness: 1 - (s.d. of the durations of the strides
+ * that start at or after t_from) / STEADY_SCALE, in [0, 1]; 0 with fewer than
+ * STEADY_MIN_STRIDES of them. */
+static double steadiness(const stride_log *log, double t_from)
+{
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (int i = 0; i < log->count; i++)
+        if (log->strides[i].t_start >= t_from) {
+            sum += log->strides[i].duration;
+            n++;
+        }
+    if (n < STEADY_MIN_STRIDES)
+        return 0.0;
+    double mean = sum / n;
+    for (int i = 0; i < log->count; i++)
+        if (log->strides[i].t_start >= t_from) {
+            double d = log->strides[i].duration - mean;
+            sum2 += d * d;
+        }
+    return clip(1.0 - sqrt(sum2 / (n - 1)) / STEADY_SCALE, 0.0, 1.0);
+}
+
 /* Score one candidate. Returns 0 when done, 1 when interrupted (no result),
  * -1 when out of memory. */
 static int evaluate(const search *s, const double *x, eval_result *out)
@@ -354,9 +386,10 @@ static int evaluate(const search *s, const double *x, eval_result *out)
         clean += log->strides[i].clean != 0;
         margin = fmin(margin, stride_retraction_margin(&log->strides[i]));
     }
-    free(log);
     if (!scored)
         margin = 0.0;
+    double steady = s->steady > 0 ? steadiness(log, 0.5 * s->eval_time) : 0.0;
+    free(log);
 
     double v = r.mean_speed;
     if (ctx.have2 && ctx.tl - ctx.t2 >= 0.5)
@@ -364,7 +397,7 @@ static int evaluate(const search *s, const double *x, eval_result *out)
     double survival = clip(r.t_end / s->eval_time, 0.0, 1.0);
     double err_rel = fabs(v - s->speed) / s->speed;
     double w = 1.0 / (1.0 + SPEED_PENALTY * fmax(0.0, err_rel - SPEED_TOLERANCE));
-    double f = (clean + survival + clip(margin / MARGIN_SCALE, 0.0, 1.0)) * w;
+    double f = (clean + survival + clip(margin / MARGIN_SCALE, 0.0, 1.0) + s->steady * steady) * w;
     if (!isfinite(f))
         f = FITNESS_INVALID;
     out->fitness = f;
@@ -639,6 +672,8 @@ static int write_checkpoint(const search *s, const char *path, int done, const d
     fprintf(f, "speed %a\n", s->speed);
     fprintf(f, "population %d\n", s->population);
     fprintf(f, "eval_time %a\n", s->eval_time);
+    if (s->steady > 0)
+        fprintf(f, "steady %a\n", s->steady);
     fprintf(f, "base %016llx\n", (unsigned long long)s->fingerprint);
     fprintf(f, "genes %d\n", ng);
     for (int k = 0; k < ng; k++)
@@ -722,7 +757,17 @@ static int read_checkpoint(const search *s, const char *path, int *done, double 
         if (!read_double(line + 10, &end, &eval_time) || *end)
             goto bad;
     }
-    if (!ckpt_line(f, line, sizeof line) || sscanf(line, "base %llx", &fp) != 1)
+    double steady = 0.0;         /* no steady line: made without --steady */
+    if (!ckpt_line(f, line, sizeof line))
+        goto bad;
+    if (strncmp(line, "steady ", 7) == 0) {
+        char *end;
+        if (!read_double(line + 7, &end, &steady) || *end || !(steady > 0))
+            goto bad;
+        if (!ckpt_line(f, line, sizeof line))
+            goto bad;
+    }
+    if (sscanf(line, "base %llx", &fp) != 1)
         goto bad;
     if (!ckpt_line(f, line, sizeof line) || sscanf(line, "genes %d", &genes) != 1)
         goto bad;
@@ -739,6 +784,9 @@ static int read_checkpoint(const search *s, const char *path, int *done, double 
     else if (eval_time != s->eval_time)
         snprintf(mismatch, sizeof mismatch, "it was made with --eval-time %.17g, not %.17g",
                  eval_time, s->eval_time);
+    else if (steady != s->steady)
+        snprintf(mismatch, sizeof mismatch, "it was made with --steady %.17g, not %.17g",
+                 steady, s->steady);
     else if (fp != s->fingerprint)
         snprintf(mismatch, sizeof mismatch,
                  "it was made with other base parameters (--base file or its contents)");
@@ -821,7 +869,7 @@ typedef struct search_args {
     double speed;
     uint64_t seed;
     int threads, population, generations;
-    double eval_time;
+    double eval_time, steady;
     const char *genes[MAX_GENES];
     int n_genes;
     int resume, quiet, help;
@@ -909,6 +957,11 @@ static int parse_args(int argc, char **argv, search_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_positive(v, 1e4, &a->eval_time))
                 return bad_usage("--eval-time: '%s' is not a time in (0, 10000] s", v);
+        } else if (cli_option_value(argc, argv, &i, "--steady", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_number(v, 0, 1e4, &a->steady))
+                return bad_usage("--steady: '%s' is not a weight in [0, 10000]", v);
         } else if (cli_option_value(argc, argv, &i, "--gene", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs section.key=min:max", arg);
@@ -1122,6 +1175,10 @@ static void reproduce_command(text *t, const search *s, const search_args *a)
              (unsigned long long)s->seed, s->population, s->generations);
     shortest(s->eval_time, v, sizeof v);
     text_add(t, "%s", v);
+    if (s->steady > 0) {
+        shortest(s->steady, v, sizeof v);
+        text_add(t, " --steady %s", v);
+    }
     for (int k = 0; k < s->n_genes; k++) {
         char lo[64], hi[64];
         shortest(s->genes[k].min, lo, sizeof lo);
@@ -1234,6 +1291,19 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
              "  smallest retraction margin %.1f ms)\n",
              e->fitness, e->clean, TRANSIENT, surv, clip(e->margin / MARGIN_SCALE, 0.0, 1.0), w,
              e->speed, 100.0 * err_rel, 1e3 * e->margin);
+    if (s->steady > 0) {
+        /* D from the fitness itself: the checkpoint keeps no D. */
+        double d = (e->fitness / w - e->clean - surv - clip(e->margin / MARGIN_SCALE, 0.0, 1.0)) /
+                   s->steady;
+        char sd[64];
+        if (d > 0)
+            snprintf(sd, sizeof sd, "%.2f ms", 1e3 * STEADY_SCALE * (1.0 - d));
+        else
+            snprintf(sd, sizeof sd, "%g ms or more", 1e3 * STEADY_SCALE);
+        text_add(t, "  the sum includes steadiness %g x D, D = %.4f (stride-duration\n"
+                    "  s.d. %s over the strides after %g s)\n",
+                 s->steady, d, sd, 0.5 * s->eval_time);
+    }
     text_add(t, "genes:\n");
     for (int k = 0; k < s->n_genes; k++) {
         char lo[64], hi[64];
@@ -1331,6 +1401,7 @@ int cmd_search(int argc, char **argv)
     s.base.gait.speed = a.speed;
     s.speed = a.speed;
     s.eval_time = a.eval_time;
+    s.steady = a.steady;
     s.seed = a.seed;
     s.population = a.population;
     s.generations = a.generations;

@@ -113,6 +113,20 @@ search "$work/r" 2 "resume with another gene set" "${tiny[@]}" --generations 2 -
 search "$work/r" 2 "resume with another population" --speed 5.2 --out gait.ini --population 5 \
     --eval-time 1.5 --seed 7 --generations 2 --resume
 search "$work/none" 2 "resume without a checkpoint" "${tiny[@]}" --generations 2 --resume
+search "$work/r" 2 "resume with a steadiness weight" "${tiny[@]}" --generations 2 --resume \
+    --steady 5
+contains "$work/r/err" "--steady 0, not 5" "mismatch names the steadiness weight"
+
+# --- the steadiness term (--steady): recorded in the checkpoint and the gait, and
+# refused on resume without it. 4 s candidates: the second half holds 4 strides.
+search "$work/s" 0 "steady search" --speed 5.2 --out gait.ini --population 4 --eval-time 4 \
+    --seed 7 --generations 1 --steady 5 --quiet
+contains "$work/s/gait.ini.ckpt" "steady 0x1.4p+2" "checkpoint records the weight"
+contains "$work/s/gait.ini" "--steady 5 --gene" "reproducing command has --steady"
+contains "$work/s/gait.ini" "the sum includes steadiness 5 x D" "fitness comment names the term"
+search "$work/s" 2 "resume without --steady" --speed 5.2 --out gait.ini --population 4 \
+    --eval-time 4 --seed 7 --generations 2 --resume
+contains "$work/s/err" "--steady 5, not 0" "mismatch names the missing weight"
 
 # --- bad input
 search "$work/bad" 2 "no --speed" --out gait.ini
@@ -125,6 +139,8 @@ search "$work/bad" 2 "bad speed" --speed fast --out gait.ini
 search "$work/bad" 2 "bad population" --speed 5.2 --out gait.ini --population 3
 search "$work/bad" 2 "bad threads" --speed 5.2 --out gait.ini --threads 0
 search "$work/bad" 2 "bad seed" --speed 5.2 --out gait.ini --seed -1
+search "$work/bad" 2 "bad steadiness weight" --speed 5.2 --out gait.ini --steady -1
+contains "$work/bad/err" "--steady" "bad --steady named"
 search "$work/bad" 2 "gene without range" --speed 5.2 --out gait.ini --gene controller.back_target
 search "$work/bad" 2 "gene without colon" --speed 5.2 --out gait.ini --gene controller.back_target=0.1
 search "$work/bad" 2 "gene bad number" --speed 5.2 --out gait.ini --gene controller.back_target=0:x
