@@ -248,11 +248,13 @@ target_link_libraries(horse_experiments PUBLIC horse_shooting)
 # HORSE_ORBIT_SPEEDS has a converged orbit with all non-trivial multipliers
 # inside the unit circle, (c) a run started from the orbit's --write-start
 # file stays on it, and (d) its largest multiplier is the reference file's.
-# HORSE_ORBIT_SPEEDS: gaits with a period-1 orbit that Newton converges on: 5.2, 5.6
-# and 6.0 m/s. At 5.0 m/s it does not converge yet; the 6.4 m/s gait gallops on a
-# period-2 cycle (long and short strides alternate), which horse orbit does not find
-# (docs/orbit.md). By default only 5.2 m/s (3 minutes); all three take 16 minutes on
-# one core: -DHORSE_ORBIT_SPEEDS="5.2;5.6;6.0".
+# HORSE_ORBIT_SPEEDS: gaits with a stable period-1 orbit that Newton converges on
+# from one stride: 5.2, 5.6 and 6.0 m/s. At 5.0 m/s it does not converge yet. The
+# gaits from 6.4 m/s circle an unstable cycle (long and short strides alternate):
+# horse orbit --average 40 finds it at 6.4 (16 segments) to 7.6 m/s, with moduli
+# 1.02-1.20, so (b) fails there as a finding of the model (docs/orbit.md). By
+# default only 5.2 m/s (3 minutes); all three take 16 minutes on one core:
+# -DHORSE_ORBIT_SPEEDS="5.2;5.6;6.0".
 set(HORSE_ORBIT_SPEEDS 5.2 CACHE STRING "Gait speeds test_orbit converges the orbit of")
 horse_c_test(test_shooting tests/test_shooting.c "unit;orbit" 60 horse_shooting)
 add_test(NAME test_orbit

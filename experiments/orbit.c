@@ -545,9 +545,11 @@ int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy
     a.gait = gait;
     a.accuracy = accuracy;
     /* From 6.4 m/s the gaits circle an unstable cycle (docs/orbit.md): one
-     * stride is too far from it for Newton, the mean of 40 is near enough. */
+     * stride is too far from it for Newton, the mean of 40 is near enough,
+     * and at 6.4 m/s only with 16 segments. */
     a.transient = ORBIT_REGRESS_TRANSIENT;
     a.average = ORBIT_REGRESS_AVERAGE;
+    a.segments = ORBIT_REGRESS_SEGMENTS;
     a.coarse_accuracy = fmax(accuracy, 1e-8);
     /* The residual reaches about 20 times the accuracy (docs/orbit.md): at
      * 1e-9 the default 1e-8 is out of reach. */

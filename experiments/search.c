@@ -33,7 +33,7 @@
 /* Fitness. */
 #define TRANSIENT 2.0            /* s, strides that start earlier are not scored */
 #define MARGIN_SCALE 0.02       /* s, retraction margin worth the full bonus of 1 */
-#define STEADY_SCALE 0.01       /* s, stride-duration s.d. at which the steadiness bonus is 0 */
+#define STEADY_SCALE 0.005      /* s, stride-duration s.d. that halves the steadiness bonus */
 #define STEADY_MIN_STRIDES 4    /* strides in the second half for a steadiness value */
 #define SPEED_TOLERANCE 0.02     /* relative speed error that costs nothing */
 #define SPEED_PENALTY 10.0       /* w = 1 / (1 + this * (error - tolerance)) */
@@ -106,7 +106,7 @@ void usage_search(FILE *f)
             "  M  min(1, m / 20 ms), m the smallest retraction margin (retraction\n"
             "     start to touchdown, over limbs and the strides after 2 s; 0 if one\n"
             "     of them is not clean)\n"
-            "  D  max(0, 1 - d / 10 ms), d the standard deviation of the durations of\n"
+            "  D  1 / (1 + d / 5 ms), d the standard deviation of the durations of\n"
             "     the strides that start in the second half of the run (0 if it has\n"
             "     fewer than 4): a gallop whose strides alternate long and short, as\n"
             "     around an unstable cycle (docs/orbit.md), scores less than a steady one\n"
@@ -319,9 +319,10 @@ static double body_weight(horse_sim *sim, const horse_config *c)
     return m.total_mass * c->body.gravity;
 }
 
-/* The steadiness D of the fitness: 1 - (s.d. of the durations of the strides
- * that start at or after t_from) / STEADY_SCALE, in [0, 1]; 0 with fewer than
- * STEADY_MIN_STRIDES of them. */
+/* The steadiness D of the fitness: 1 / (1 + d / STEADY_SCALE), d the s.d. of
+ * the durations of the strides that start at or after t_from; 0 with fewer
+ * than STEADY_MIN_STRIDES of them. Never clipped, so that it still ranks
+ * gallops that all alternate strongly. */
 static double steadiness(const stride_log *log, double t_from)
 {
     double sum = 0.0, sum2 = 0.0;
@@ -339,7 +340,7 @@ static double steadiness(const stride_log *log, double t_from)
             double d = log->strides[i].duration - mean;
             sum2 += d * d;
         }
-    return clip(1.0 - sqrt(sum2 / (n - 1)) / STEADY_SCALE, 0.0, 1.0);
+    return 1.0 / (1.0 + sqrt(sum2 / (n - 1)) / STEADY_SCALE);
 }
 
 /* Score one candidate. Returns 0 when done, 1 when interrupted (no result),
@@ -1297,9 +1298,9 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
                    s->steady;
         char sd[64];
         if (d > 0)
-            snprintf(sd, sizeof sd, "%.2f ms", 1e3 * STEADY_SCALE * (1.0 - d));
+            snprintf(sd, sizeof sd, "%.2f ms", 1e3 * STEADY_SCALE * (1.0 / d - 1.0));
         else
-            snprintf(sd, sizeof sd, "%g ms or more", 1e3 * STEADY_SCALE);
+            snprintf(sd, sizeof sd, "not measured: too few strides");
         text_add(t, "  the sum includes steadiness %g x D, D = %.4f (stride-duration\n"
                     "  s.d. %s over the strides after %g s)\n",
                  s->steady, d, sd, 0.5 * s->eval_time);

@@ -629,8 +629,8 @@ static int table_robustness(const char *dir, const char *results, const gait_dat
                 "after 5 s with every foot in the air: a cut of the ground stiffness, a "
                 "forward or backward push (velocity added to the whole horse; 1 m/s is an "
                 "impulse of 135 N s), a step down. |mu|: the largest non-trivial Floquet "
-                "multiplier modulus of the gait's limit cycle (horse orbit, make reference; "
-                "-- where it does not converge).";
+                "multiplier modulus of the gait's period-1 cycle (horse orbit, make reference; "
+                "-- where it does not converge; above 1 the gait circles an unstable cycle).";
     t.notes = "sources: horse cut --disturbance stiffness|push|pull|step (DIR/{cut,push,pull,step});\n"
               "floquet_max_abs of the regression reference (tests/reference/results.csv)";
     const char *ch[] = { "speed_m_s", "cut_pct", "cut_paper_pct", "push_m_s", "push_paper_m_s",

@@ -1,7 +1,8 @@
 # Beyond the paper (issue 5): the robustness map of our gaits against speed. The largest
 # ground-stiffness cut, forward and backward push and step down each gait survives (a new
 # stable limit cycle within 20 cycles, every cycle clean; open symbols: the trend test
-# alone), and the largest Floquet multiplier modulus of its limit cycle.
+# alone), and the largest Floquet multiplier modulus of its period-1 cycle (above 1
+# from 6.4 m/s, where the gaits circle an unstable cycle: docs/orbit.md).
 # Data: horse table --robustness (table_robustness.csv).
 figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
@@ -43,9 +44,10 @@ do for [fmt in 'pdf png'] {
 
     set title '(d) largest Floquet multiplier'
     set ylabel '|{/Symbol m}|_{max}'
-    set yrange [0:1.1]
+    set yrange [0:1.3]
+    set key bottom right
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
-         r using 'speed_m_s':'floquet_max_abs' with linespoints pt 7 ps 1.2 lc rgb '#b2182b' title 'limit cycle'
+         r using 'speed_m_s':'floquet_max_abs' with linespoints pt 7 ps 1.2 lc rgb '#b2182b' title 'period-1 cycle'
     unset multiplot
     unset output
 }
