@@ -71,7 +71,7 @@ void usage_regress(FILE *f)
             "  highest centre of mass a cycle), energy_residual (max |energy_balance| over\n"
             "  the run / net actuator work at its end), floquet_max_abs (the largest\n"
             "  non-trivial Floquet multiplier modulus of the limit cycle, horse orbit\n"
-            "  --transient 40 --average 40 --segments 16).\n"
+            "  --transient %g --average %d --segments %d).\n"
             "tol_Q = %g max(|Q(A) - Q(A/10)|, S) (at a fixed step h: Q(h/2)), at least\n"
             "%g |Q|, with S the largest change of Q over %d runs whose initial vertical\n"
             "velocity is moved by a roundoff-size k x %g m/s: how far two builds that\n"
@@ -96,7 +96,8 @@ void usage_regress(FILE *f)
             "2 bad input (command line, RESULTS.csv, a gait file missing or invalid, or\n"
             "settings that differ from the file's: regenerate it with make reference),\n"
             "130 interrupted.\n",
-            CYCLES, TRANSIENT, SAFETY, FLOOR_REL, PERTURBATIONS, PERTURB_VZ, 2 + PERTURBATIONS,
+            CYCLES, TRANSIENT, ORBIT_REGRESS_TRANSIENT, ORBIT_REGRESS_AVERAGE,
+            ORBIT_REGRESS_SEGMENTS, SAFETY, FLOOR_REL, PERTURBATIONS, PERTURB_VZ, 2 + PERTURBATIONS,
             ORBIT_ACCURACY, 10 * ORBIT_ACCURACY, DEFAULT_GAIT_DIR, CYCLES);
 }
 

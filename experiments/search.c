@@ -319,6 +319,12 @@ static double body_weight(horse_sim *sim, const horse_config *c)
     return m.total_mass * c->body.gravity;
 }
 
+/* The fitness sum without the steadiness term: C + T / S + M. */
+static double fitness_sum(const search *s, int clean, double t_end, double margin)
+{
+    return clean + clip(t_end / s->eval_time, 0.0, 1.0) + clip(margin / MARGIN_SCALE, 0.0, 1.0);
+}
+
 /* The steadiness D of the fitness: 1 / (1 + d / STEADY_SCALE), d the s.d. of
  * the durations of the strides that start at or after t_from; 0 with fewer
  * than STEADY_MIN_STRIDES of them. Never clipped, so that it still ranks
@@ -395,10 +401,9 @@ static int evaluate(const search *s, const double *x, eval_result *out)
     double v = r.mean_speed;
     if (ctx.have2 && ctx.tl - ctx.t2 >= 0.5)
         v = (ctx.xl - ctx.x2) / (ctx.tl - ctx.t2);
-    double survival = clip(r.t_end / s->eval_time, 0.0, 1.0);
     double err_rel = fabs(v - s->speed) / s->speed;
     double w = 1.0 / (1.0 + SPEED_PENALTY * fmax(0.0, err_rel - SPEED_TOLERANCE));
-    double f = (clean + survival + clip(margin / MARGIN_SCALE, 0.0, 1.0) + s->steady * steady) * w;
+    double f = (fitness_sum(s, clean, r.t_end, margin) + s->steady * steady) * w;
     if (!isfinite(f))
         f = FITNESS_INVALID;
     out->fitness = f;
@@ -1294,8 +1299,7 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
              e->speed, 100.0 * err_rel, 1e3 * e->margin);
     if (s->steady > 0) {
         /* D from the fitness itself: the checkpoint keeps no D. */
-        double d = (e->fitness / w - e->clean - surv - clip(e->margin / MARGIN_SCALE, 0.0, 1.0)) /
-                   s->steady;
+        double d = (e->fitness / w - fitness_sum(s, e->clean, e->t_end, e->margin)) / s->steady;
         char sd[64];
         if (d > 0)
             snprintf(sd, sizeof sd, "%.2f ms", 1e3 * STEADY_SCALE * (1.0 / d - 1.0));
