@@ -162,6 +162,13 @@ add_test(NAME test_gaits
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_GAIT_SPEEDS})
 set_tests_properties(test_gaits PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
+# The same checks on the soft-neck table (k_neck 500 N m/rad, half the paper's;
+# experiments/gaits_soft_neck.sh, docs/orbit.md), which reaches 7.8 m/s.
+set(HORSE_SOFT_NECK_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
+add_test(NAME test_gaits_soft_neck
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/soft-neck ${HORSE_SOFT_NECK_SPEEDS})
+set_tests_properties(test_gaits_soft_neck PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
 
 # Numerical regression: every gait of tests/reference/results.csv (make reference
 # writes it) reproduces its gait metrics and energy residual (and, checked by
@@ -269,3 +276,4 @@ set_tests_properties(test_orbit PROPERTIES LABELS "gaits;orbit" TIMEOUT 3600)
 set_tests_properties(test_orbit PROPERTIES COST 330)
 set_tests_properties(test_bands PROPERTIES COST 310)
 set_tests_properties(test_gaits PROPERTIES COST 160)
+set_tests_properties(test_gaits_soft_neck PROPERTIES COST 180)

@@ -74,9 +74,11 @@ reference: all
 	$(BUILD)/horse regress --write $(REFERENCE_RESULTS) $(REFERENCE_GAITS)
 
 # The gait search at every speed of the paper (hours; resumable: rerun it to
-# continue). Never part of test or figures. See docs/search.md.
+# continue), then the soft-neck table searched from it (experiments/gaits/soft-neck,
+# about an hour). Never part of test or figures. See docs/search.md.
 gaits: all
 	HORSE=$(BUILD)/horse bash experiments/gaits.sh
+	HORSE=$(BUILD)/horse bash experiments/gaits_soft_neck.sh
 
 # The period-1 gallop followed across speed (pseudo-arclength continuation,
 # docs/orbit.md): experiments/continuation/gallop-branch.csv, which make figures

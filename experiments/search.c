@@ -62,6 +62,7 @@ void usage_search(FILE *f)
             "usage: horse search --speed U --out GAIT.ini [--base BASE.ini] [--seed N]\n"
             "                    [--threads N] [--population P] [--generations G]\n"
             "                    [--eval-time S] [--steady W] [--gene section.key=min:max]...\n"
+            "                    [--set section.key=value]...\n"
             "                    [--resume] [--quiet]\n"
             "\n"
             "Search the gait parameters for a clean gallop at U m/s with a genetic\n"
@@ -86,9 +87,12 @@ void usage_search(FILE *f)
             "  --gene S.K=MIN:MAX  search this gait-file key (a real number) within\n"
             "                      [MIN, MAX]; repeatable; replaces the range of a default\n"
             "                      gene of the same key (`horse params` lists the keys)\n"
+            "  --set S.K=V         override one key of the base (a fixed parameter, not a\n"
+            "                      gene); repeatable, applied in order after BASE.ini\n"
             "  --resume            continue from GAIT.ini.ckpt up to G generations; refused\n"
             "                      if it was made with another seed, speed, population,\n"
             "                      eval time, steadiness weight, gene set or base\n"
+            "                      (the base with its --set overrides)\n"
             "  --quiet             no progress and no summary line\n"
             "  -h, --help          this text\n"
             "\n"
@@ -878,6 +882,8 @@ typedef struct search_args {
     double eval_time, steady;
     const char *genes[MAX_GENES];
     int n_genes;
+    const char *sets[CLI_MAX_SETS];
+    int n_sets;
     int resume, quiet, help;
 } search_args;
 
@@ -963,6 +969,12 @@ static int parse_args(int argc, char **argv, search_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_positive(v, 1e4, &a->eval_time))
                 return bad_usage("--eval-time: '%s' is not a time in (0, 10000] s", v);
+        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs section.key=value", arg);
+            if (a->n_sets == CLI_MAX_SETS)
+                return bad_usage("more than %s --set options", "256");
+            a->sets[a->n_sets++] = v;
         } else if (cli_option_value(argc, argv, &i, "--steady", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
@@ -1177,6 +1189,10 @@ static void reproduce_command(text *t, const search *s, const search_args *a)
         text_add(t, " --base ");
         add_quoted(t, a->base);
     }
+    for (int i = 0; i < a->n_sets; i++) {
+        text_add(t, " --set ");
+        add_quoted(t, a->sets[i]);
+    }
     text_add(t, " --seed %llu --population %d --generations %d --eval-time ",
              (unsigned long long)s->seed, s->population, s->generations);
     shortest(s->eval_time, v, sizeof v);
@@ -1288,7 +1304,10 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
     add_command_line(t, argc, argv);
     text_add(t, "\nreproduce: ");
     reproduce_command(t, s, a);
-    text_add(t, "\nbase: %s\n", a->base ? a->base : "the model's defaults");
+    text_add(t, "\nbase: %s", a->base ? a->base : "the model's defaults");
+    for (int i = 0; i < a->n_sets; i++)
+        text_add(t, "%s%s", i ? ", " : ", then --set ", a->sets[i]);
+    text_add(t, "\n");
     double surv, err_rel, w;
     fitness_terms(s, e, &surv, &err_rel, &w);
     text_add(t,
@@ -1402,6 +1421,11 @@ int cmd_search(int argc, char **argv)
     } else {
         horse_default_config(&s.base);
     }
+    for (int i = 0; i < a.n_sets; i++)
+        if (gait_file_set(&s.base, a.sets[i], err, sizeof err) != GAIT_OK) {
+            fprintf(stderr, "horse search: %s\n", err);
+            return HORSE_EXIT_BAD_INPUT;
+        }
     s.base_speed = s.base.gait.speed;
     s.base.gait.speed = a.speed;
     s.speed = a.speed;

@@ -128,6 +128,20 @@ search "$work/s" 2 "resume without --steady" --speed 5.2 --out gait.ini --popula
     --eval-time 4 --seed 7 --generations 2 --resume
 contains "$work/s/err" "--steady 5, not 0" "mismatch names the missing weight"
 
+# --- --set: a fixed parameter of the base, kept in the gait, the reproducing
+# command and the checkpoint's fingerprint of the base
+search "$work/set" 0 "search with --set" "${tiny[@]}" --generations 1 \
+    --set controller.k_neck=500 --quiet
+contains "$work/set/gait.ini" "k_neck = 500 ;" "the gait carries the --set value"
+contains "$work/set/gait.ini" "--set controller.k_neck=500 --seed" "reproducing command has --set"
+contains "$work/set/gait.ini" "then --set controller.k_neck=500" "base comment names --set"
+search "$work/set" 2 "resume with another --set" "${tiny[@]}" --generations 2 --resume \
+    --set controller.k_neck=600
+contains "$work/set/err" "other base parameters" "mismatch names the base"
+search "$work/set" 2 "resume without --set" "${tiny[@]}" --generations 2 --resume
+search "$work/set" 0 "resume with the same --set" "${tiny[@]}" --generations 2 --resume \
+    --set controller.k_neck=500 --quiet
+
 # --- bad input
 search "$work/bad" 2 "no --speed" --out gait.ini
 contains "$work/bad/err" "--speed" "missing --speed named"
@@ -153,6 +167,11 @@ search "$work/bad" 2 "integer gene" --speed 5.2 --out gait.ini \
 search "$work/bad" 2 "speed as a gene" --speed 5.2 --out gait.ini --gene gait.speed=4:6
 search "$work/bad" 2 "gene twice" --speed 5.2 --out gait.ini \
     --gene controller.back_target=0:0.5 --gene controller.back_target=0:0.4
+search "$work/bad" 2 "--set unknown key" --speed 5.2 --out gait.ini --set controller.nope=1
+contains "$work/bad/err" "nope" "unknown --set key named"
+search "$work/bad" 2 "--set out of range" --speed 5.2 --out gait.ini --set controller.k_neck=-1
+contains "$work/bad/err" "allowed range" "out-of-range --set gives the range"
+search "$work/bad" 2 "--set without value" --speed 5.2 --out gait.ini --set
 search "$work/bad" 2 "unreadable base" --speed 5.2 --out gait.ini --base "$work/no-such.ini"
 contains "$work/bad/err" "no-such.ini" "unreadable base named"
 if ls "$work/bad"/gait.ini* >/dev/null 2>&1; then fail "bad input wrote output"; else pass; fi
