@@ -87,6 +87,11 @@ for u in "${speeds[@]}"; do
         rm -f "$out"
         [ -n "$had" ] && [ "$had" -ge "$g" ] && g=$((had + extend))
     fi
+    # An interrupted search: resume it to at least the generations it holds.
+    if [ -f "$out.ckpt" ]; then
+        held=$(awk '$1 == "generations_done" { print $2 }' "$out.ckpt")
+        while [ -n "$held" ] && [ "$g" -lt "$held" ]; do g=$((g + extend)); done
+    fi
     while :; do
         resume=()
         [ -f "$out.ckpt" ] && resume=(--resume)
