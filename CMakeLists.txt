@@ -164,9 +164,9 @@ add_test(NAME test_gaits
 set_tests_properties(test_gaits PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
 # The same checks on the soft-neck table (k_neck 500 N m/rad, half the paper's;
 # experiments/gaits_soft_neck.sh, docs/search.md), which reaches 7.8 m/s. The
-# speeds whose gaits are committed: at 5.0 and 5.6 m/s its search has not yet
-# found a gait within 2 % of the speed.
-set(HORSE_SOFT_NECK_SPEEDS 5.2 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
+# speeds whose gaits are committed: at 5.0 m/s its search has not yet found a gait
+# within 2 % of the speed.
+set(HORSE_SOFT_NECK_SPEEDS 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
 add_test(NAME test_gaits_soft_neck
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/soft-neck ${HORSE_SOFT_NECK_SPEEDS})
