@@ -78,18 +78,9 @@ if [ ! -x "$horse" ]; then
 fi
 mkdir -p "$dir"
 
-# A speed is done when its gait passes `horse check` (stable, every cycle clean) with
-# a mean speed within 2 % of the target (the search's tolerance, issue 3), and passes
-# it again over the 45 cycles after 40 s (as tests/test_gaits.sh: a gait can pass the
-# paper's 20 cycles after 5 s and then settle into an unclean period-2 gallop).
-passes() {
-    local report
-    "$horse" check "$1" --transient 40 --cycles 45 > /dev/null || return 1
-    report=$("$horse" check "$1") || return 1
-    awk '/^mean_speed:/ { e = $0; sub(/.*error /, "", e); sub(/ %.*/, "", e)
-                          ok = (e + 0 <= 2 && e + 0 >= -2) }
-         END { exit !ok }' <<<"$report"
-}
+# passes GAIT: when a speed is done (horse check after 5 s and after 40 s, within 2 %).
+# shellcheck source=experiments/gait_passes.sh
+. experiments/gait_passes.sh
 # The gait without its command-line comment (which names --resume and
 # --threads): what decides whether a speed's result changed.
 gait_text() { [ -f "$1" ] && grep -v '^; command line:' "$1"; }

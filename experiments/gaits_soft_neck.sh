@@ -49,14 +49,9 @@ box() { awk -v c="$1" -v h="$2" -v lo="$3" -v hi="$4" 'BEGIN {
     a = c - h; b = c + h; if (a < lo) a = lo; if (b > hi) b = hi
     printf "%.4f:%.4f", a, b }'; }
 
-passes() {
-    local report
-    "$horse" check "$1" --transient 40 --cycles 45 > /dev/null || return 1
-    report=$("$horse" check "$1") || return 1
-    awk '/^mean_speed:/ { e = $0; sub(/.*error /, "", e); sub(/ %.*/, "", e)
-                          ok = (e + 0 <= 2 && e + 0 >= -2) }
-         END { exit !ok }' <<<"$report"
-}
+# passes GAIT: as in experiments/gaits.sh
+# shellcheck source=experiments/gait_passes.sh
+. experiments/gait_passes.sh
 # The generations a gait file records ("the best after G generations").
 generations_of() { sed -n 's/.*the best after \([0-9]*\) generations.*/\1/p' "$1" | head -n 1; }
 
