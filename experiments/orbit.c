@@ -25,14 +25,15 @@ void usage_orbit(FILE *f)
     fprintf(f,
             "usage: horse orbit GAIT.ini [--segments N] [--tol X] [--accuracy A]\n"
             "                   [--coarse-accuracy A] [--transient S] [--average N] [--max-iter N]\n"
-            "                   [--fd-step H]\n"
+            "                   [--fd-step H] [--strides 1|2]\n"
             "                   [--write-start OUT.ini] [--set section.key=value]...\n"
             "                   [--json] [--verbose]\n"
             "       horse orbit GAIT.ini --follow N [--fit-from K] [--accuracy A] [--set ...]\n"
             "                   [--json]\n"
             "\n"
-            "Find the gait's period-1 limit cycle by multiple shooting and print its\n"
-            "residual, period and Floquet multipliers (docs/orbit.md).\n"
+            "Find the gait's period-1 limit cycle (or with --strides 2 its period-2\n"
+            "cycle) by multiple shooting and print its residual, period and Floquet\n"
+            "multipliers (docs/orbit.md).\n"
             "\n"
             "The state is everything that decides the future except the forward\n"
             "position (cyclic): 12 coordinates, 13 speeds, the ground anchor of each\n"
@@ -61,6 +62,11 @@ void usage_orbit(FILE *f)
             "                      section states (default 1: one stride). For a gallop\n"
             "                      whose strides alternate around an unstable cycle, the\n"
             "                      mean is near that cycle where one stride is not\n"
+            "  --strides K         strides a period: 1 (default), or 2 for the period-2\n"
+            "                      cycle a gallop runs on after a period doubling (a\n"
+            "                      multiplier of its period-1 cycle past -1); the period\n"
+            "                      and the multipliers are then those of two strides.\n"
+            "                      Takes no --average\n"
             "  --max-iter N        Newton steps per stage (default 10)\n"
             "  --fd-step H         finite-difference step of the final stage, state units\n"
             "                      and s (default 1e-5, as the first stage)\n"
@@ -93,7 +99,7 @@ typedef struct orbit_args {
     const char *write_start;
     const char *sets[MAX_SETS];
     int n_sets;
-    int segments, max_iter, follow, fit_from, average;
+    int segments, max_iter, follow, fit_from, average, strides;
     double tol, accuracy, coarse_accuracy, transient, fd_step;
     int json, verbose, help;
 } orbit_args;
@@ -114,6 +120,7 @@ static void default_args(orbit_args *a)
     a->max_iter = 10;
     a->fit_from = 1;
     a->average = 1;
+    a->strides = 1;
     a->tol = 1e-8;
     a->accuracy = ORBIT_ACCURACY;
     a->coarse_accuracy = 1e-8;
@@ -155,6 +162,11 @@ static int parse_args(int argc, char **argv, orbit_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_integer(v, 1, 1000, &a->average))
                 return bad_usage("--average: '%s' is not a whole number in [1, 1000]", v);
+        } else if (cli_option_value(argc, argv, &i, "--strides", &v, &missing)) {
+            if (missing)
+                return bad_usage("%s needs a value", arg);
+            if (!cli_integer(v, 1, 2, &a->strides))
+                return bad_usage("--strides: '%s' is not 1 or 2", v);
         } else if (cli_option_value(argc, argv, &i, "--follow", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);
@@ -208,6 +220,9 @@ static int parse_args(int argc, char **argv, orbit_args *a)
         return bad_usage("%s", "no gait file given");
     if (a->follow && a->write_start)
         return bad_usage("%s", "--follow runs no shooting: it cannot --write-start");
+    if (a->strides == 2 && a->average > 1)
+        return bad_usage("%s", "--strides 2 takes no --average (a mean over strides mixes the "
+                               "two strides of the period)");
     if (a->fit_from > 1 && a->fit_from + 1 > a->follow)
         return bad_usage("%s", "--fit-from K needs --follow N with N >= K + 1 (two cycles to "
                                "fit)");
@@ -331,7 +346,8 @@ static void print_result(const orbit_args *a, const stride_map *c, const shoot_r
         cli_json_number(stdout, r->phase_residual);
         printf(", \"tolerance\": ");
         cli_json_number(stdout, a->tol);
-        printf(", \"period\": %.12g, \"mean_speed\": ", r->period);
+        printf(", \"strides\": %d, \"period\": %.12g, \"mean_speed\": ", c->strides,
+               r->period);
         cli_json_number(stdout, speed);
         printf(", \"dimension\": %d, \"segments\": %d, \"cuts\": [", r->n, c->m);
         for (int k = 0; k <= c->m; k++)
@@ -360,7 +376,8 @@ static void print_result(const orbit_args *a, const stride_map *c, const shoot_r
     printf("%s: periodic orbit by multiple shooting\n", a->gait);
     printf("  residual %.3e (tolerance %.1e; state units m, rad, m/s, rad/s, s), phase %.1e\n",
            r->residual, a->tol, r->phase_residual);
-    printf("  period %.9f s, mean speed %.6f m/s\n", r->period, speed);
+    printf("  period %.9f s (%d stride%s), mean speed %.6f m/s\n", r->period, c->strides,
+           c->strides == 2 ? "s" : "", speed);
     printf("  %d segments, state dimension %d at the section (hind1 foot %.3f mm above the\n"
            "  ground, %.1f ms before touchdown on the reference pass)\n",
            c->m, r->n, 1e3 * c->section_height, 1e3 * delta);
@@ -458,6 +475,7 @@ static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *s
     }
     memset(c, 0, sizeof *c);
     c->m = a->segments;
+    c->strides = a->strides;
     c->sim = sim_coarse;
     c->cmd = "horse orbit";
     rc = stride_map_reference(c, sim_fast, a->transient, a->average, x, &period, &sol->delta);

@@ -260,9 +260,11 @@ static double clip(double v, double lo, double hi)
 /* Shortest %g text that reads back to exactly v. */
 static void shortest(double v, char *buf, size_t n)
 {
+    /* %g writes 30 as "3e+01" at one digit: no exponent within [1e-4, 1e6). */
+    int plain = fabs(v) >= 1e-4 && fabs(v) < 1e6;
     for (int prec = 1; prec <= 17; prec++) {
         snprintf(buf, n, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
+        if (strtod(buf, NULL) == v && !(plain && strchr(buf, 'e')))
             return;
     }
 }

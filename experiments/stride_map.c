@@ -268,6 +268,20 @@ int stride_map_reference(stride_map *c, horse_sim *fast, double transient, int a
     if (rc != HORSE_EXIT_OK)
         return rc;
     double t_td2 = e.t, stride = e.t - td1.t;
+    if (c->strides == 2) {
+        /* Past a period doubling the cycle closes after the next stride too. */
+        horse_state e2;
+        double t_ret2;
+        if (average > 1) {
+            say(c, "a two-stride period takes no average\n");
+            return HORSE_EXIT_FAILURE;
+        }
+        static event_log ev2;
+        rc = one_stride(c, &e, &e2, &ev2, &t_ret2);
+        if (rc != HORSE_EXIT_OK)
+            return rc;
+        stride += e2.t - e.t;
+    }
 
     /* The section: a few ms before that retraction, clear of events. */
     const double leads[] = {3e-3, 2e-3, 4e-3, 5e-3, 6e-3, 8e-3, 1.5e-3, 10e-3, 12e-3, 15e-3};
@@ -395,8 +409,9 @@ int stride_map_from_section(stride_map *c, const horse_state *section, double st
     }
     char why[160];
     if (!stride_map_same_mode(&c->tmpl[0], &cur, why, sizeof why)) {
-        say(c, "one stride after the section the discrete state differs "
-                        "(%s): not a period-1 gallop here\n", why);
+        int n = c->strides == 2 ? 2 : 1;
+        say(c, "%d stride%s after the section the discrete state differs "
+               "(%s): not a period-%d gallop here\n", n, n == 2 ? "s" : "", why, n);
         return HORSE_EXIT_FAILURE;
     }
     return HORSE_EXIT_OK;

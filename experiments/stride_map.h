@@ -20,6 +20,7 @@ typedef struct stride_map {
     const char *cmd;             /* message prefix, e.g. "horse orbit" */
     horse_sim *sim;              /* the simulator of the segment flows */
     int m;                       /* segments, 1..STRIDE_MAP_MAX_CUTS */
+    int strides;                 /* strides a period: 1, or 2 past a period doubling (0: 1) */
     horse_state tmpl[STRIDE_MAP_MAX_CUTS]; /* normalized discrete state at each cut */
     int dim[STRIDE_MAP_MAX_CUTS];
     double cut[STRIDE_MAP_MAX_CUTS + 1];   /* fractions of the period */
@@ -33,8 +34,9 @@ shoot_problem stride_map_problem(stride_map *m);
  * touchdowns on m->sim. Chooses the section (hind1 foot height a few ms before
  * hind1 retracts) and then does what stride_map_from_section does. With
  * average > 1 the section state is the mean over that many strides (a guess
- * near a cycle that the gallop circles rather than settles on). m->cmd,
- * m->sim and m->m must be set. Returns a horse exit status, with a message on
+ * near a cycle that the gallop circles rather than settles on). With
+ * m->strides 2 the period is the two strides from the section (average must
+ * be 1). m->cmd, m->sim and m->m must be set. Returns a horse exit status, with a message on
  * stderr; *delta is the time from the section to hind1's touchdown (s). */
 int stride_map_reference(stride_map *m, horse_sim *fast, double transient, int average,
                          double *x, double *period, double *delta);

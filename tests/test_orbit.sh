@@ -44,6 +44,18 @@ fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
+# Bad input is refused before any shooting: exit 2, the option named, nothing printed.
+for args in "--strides 3" "--strides 0" "--strides 2 --average 4"; do
+    # shellcheck disable=SC2086 # the options split on purpose
+    "$horse" orbit "$dir/gallop-${speeds[0]}.ini" $args > "$tmp/out" 2> "$tmp/err"
+    status=$?
+    if [ "$status" -eq 2 ] && grep -q -- "--strides" "$tmp/err" && [ ! -s "$tmp/out" ]; then
+        pass
+    else
+        fail "horse orbit $args: exit $status (want 2, a message naming --strides, no output)"
+    fi
+done
+
 # decay_check FOLLOW.json ORBIT.json WHAT: the decay per cycle of a --follow run equals the
 # orbit's max_modulus within 0.03.
 decay_check() {
