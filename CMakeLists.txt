@@ -153,24 +153,25 @@ add_test(NAME test_search
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_search.sh $<TARGET_FILE:horse>)
 set_tests_properties(test_search PROPERTIES LABELS "cli;search" TIMEOUT 120)
 
-# The committed gait table: each gait passes `horse check` and gallops 60 s.
-# The speeds whose gaits are committed; the table's goal is the paper's 5.0 5.2
-# 5.6 6.0 6.4 6.8 7.2 7.4 7.8 m/s, with 7.6 m/s on the way to 7.8
-# (experiments/gaits.sh).
-set(HORSE_GAIT_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6)
+# The committed gait tables (docs/search.md): each gait passes `horse check` and
+# gallops 60 s. HORSE_TABLE_DIR is the table the figures, the bands, the regression
+# reference and test_orbit use: the soft-neck table (the stance neck spring at
+# 500 N m/rad, half the paper's), the one fixed set we found that gallops cleanly at
+# all nine of the paper's speeds, 5.0-7.8 m/s, with 7.6 m/s on the way
+# (experiments/gaits_soft_neck.sh; experiments/figure_gaits.sh makes the same choice
+# for make figures). The paper-valued table, experiments/gaits (experiments/gaits.sh),
+# lacks 7.8 m/s; test_gaits_paper_neck checks the speeds it has.
+set(HORSE_TABLE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/soft-neck)
+set(HORSE_TABLE_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
+set(HORSE_PAPER_NECK_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6)
 add_test(NAME test_gaits
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
-            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_GAIT_SPEEDS})
+            ${HORSE_TABLE_DIR} ${HORSE_TABLE_SPEEDS})
 set_tests_properties(test_gaits PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
-# The same checks on the soft-neck table (k_neck 500 N m/rad, half the paper's;
-# experiments/gaits_soft_neck.sh, docs/search.md), which reaches 7.8 m/s. The
-# speeds whose gaits are committed: at 5.0 m/s its search has not yet found a gait
-# within 2 % of the speed.
-set(HORSE_SOFT_NECK_SPEEDS 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
-add_test(NAME test_gaits_soft_neck
+add_test(NAME test_gaits_paper_neck
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
-            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/soft-neck ${HORSE_SOFT_NECK_SPEEDS})
-set_tests_properties(test_gaits_soft_neck PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
+            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_PAPER_NECK_SPEEDS})
+set_tests_properties(test_gaits_paper_neck PROPERTIES LABELS "gaits;physics" TIMEOUT 900)
 
 # Numerical regression: every gait of tests/reference/results.csv (make reference
 # writes it) reproduces its gait metrics and energy residual (and, checked by
@@ -180,7 +181,7 @@ set_tests_properties(test_gaits_soft_neck PROPERTIES LABELS "gaits;physics" TIME
 # other gaits.
 set(HORSE_REFERENCE_RESULTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/results.csv CACHE FILEPATH
     "The results file test_regression checks")
-set(HORSE_REFERENCE_GAITS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits CACHE PATH
+set(HORSE_REFERENCE_GAITS ${HORSE_TABLE_DIR} CACHE PATH
     "Where the gait files of HORSE_REFERENCE_RESULTS are")
 add_test(NAME test_regression
     COMMAND $<TARGET_FILE:horse> regress ${HORSE_REFERENCE_RESULTS} --gait-dir ${HORSE_REFERENCE_GAITS}
@@ -188,7 +189,7 @@ add_test(NAME test_regression
 set_tests_properties(test_regression PROPERTIES LABELS "regression;physics" TIMEOUT 900)
 add_test(NAME test_regress_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_regress_cli.sh $<TARGET_FILE:horse>
-            ${CMAKE_CURRENT_SOURCE_DIR})
+            ${CMAKE_CURRENT_SOURCE_DIR} ${HORSE_REFERENCE_GAITS})
 set_tests_properties(test_regress_cli PROPERTIES LABELS "cli;regression" TIMEOUT 300)
 
 # Tolerance bands against the paper (tests/test_bands.sh states each band and its
@@ -212,7 +213,7 @@ foreach(mode bands known_differences)
     endif()
     add_test(NAME test_${mode}
         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bands.sh ${flag} $<TARGET_FILE:horse>
-                ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_BANDS_OUT} ${HORSE_GAIT_SPEEDS})
+                ${HORSE_TABLE_DIR} ${HORSE_BANDS_OUT} ${HORSE_TABLE_SPEEDS})
     set_tests_properties(test_${mode} PROPERTIES LABELS "bands;paper" TIMEOUT 1800
         RESOURCE_LOCK horse_bands_out)
 endforeach()
@@ -257,19 +258,17 @@ target_link_libraries(horse_experiments PUBLIC horse_shooting)
 # HORSE_ORBIT_SPEEDS has a converged orbit with all non-trivial multipliers
 # inside the unit circle, (c) a run started from the orbit's --write-start
 # file stays on it, and (d) its largest multiplier is the reference file's.
-# HORSE_ORBIT_SPEEDS: gaits with a stable period-1 orbit that Newton converges on
-# from one stride: 5.2, 5.6 and 6.0 m/s. At 5.0 m/s it does not converge yet. The
-# gaits from 6.4 m/s circle an unstable cycle (long and short strides alternate):
-# horse orbit --average 40 finds it at 6.4 (16 segments) to 7.6 m/s, with moduli
-# 1.02-1.20, so (b) fails there as a finding of the model (docs/orbit.md). By
-# default only 5.2 m/s (3 minutes); all three take 16 minutes on one core:
-# -DHORSE_ORBIT_SPEEDS="5.2;5.6;6.0".
-set(HORSE_ORBIT_SPEEDS 5.2 CACHE STRING "Gait speeds test_orbit converges the orbit of")
+# HORSE_ORBIT_SPEEDS: gaits of the table (HORSE_TABLE_DIR) whose period-1 orbit Newton
+# converges on from one stride. By default 6.8 m/s, the gait of Fig. 7 (about 12
+# minutes on a shared 2-core machine). At 5.2 m/s (b)-(e) pass but (f) finds no
+# period-1 cycle on the soft ground from the gait's start; the table's other
+# multipliers are in tests/reference/results.csv (docs/orbit.md).
+set(HORSE_ORBIT_SPEEDS 6.8 CACHE STRING "Gait speeds test_orbit converges the orbit of")
 horse_c_test(test_shooting tests/test_shooting.c "unit;orbit" 60 horse_shooting)
 add_test(NAME test_orbit
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_orbit.sh
             --reference ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/results.csv $<TARGET_FILE:horse>
-            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_ORBIT_SPEEDS})
+            ${HORSE_TABLE_DIR} ${HORSE_ORBIT_SPEEDS})
 set_tests_properties(test_orbit PROPERTIES LABELS "gaits;orbit" TIMEOUT 3600)
 
 # ctest -j runs the costliest tests first. A fresh clone has no measured times
@@ -277,5 +276,5 @@ set_tests_properties(test_orbit PROPERTIES LABELS "gaits;orbit" TIMEOUT 3600)
 # machine measured: without them the two longest tests start last.
 set_tests_properties(test_orbit PROPERTIES COST 330)
 set_tests_properties(test_bands PROPERTIES COST 310)
-set_tests_properties(test_gaits PROPERTIES COST 160)
-set_tests_properties(test_gaits_soft_neck PROPERTIES COST 180)
+set_tests_properties(test_gaits PROPERTIES COST 180)
+set_tests_properties(test_gaits_paper_neck PROPERTIES COST 160)

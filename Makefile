@@ -14,6 +14,10 @@ DEBIAN_PACKAGES := libsimbody-dev libsuitesparse-dev gnuplot-nox libinih-dev \
 PAPER_PACKAGES := texlive-latex-base texlive-latex-recommended
 # Where make figures writes and make paper reads the figures and tables.
 FIGURES_OUT ?= figures/out
+# The gait table of the figures, the bands and the regression reference: the
+# soft-neck table, which reaches all nine of the paper's speeds (docs/search.md;
+# experiments/figure_gaits.sh and CMakeLists.txt name the same).
+GAIT_TABLE ?= experiments/gaits/soft-neck
 
 .PHONY: all deps test asan figures bench gaits clean paper paper-deps
 
@@ -50,16 +54,11 @@ asan: deps
 	ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
 
 figures: all
-	@if [ -f experiments/figures.sh ]; then \
-	    HORSE=$(BUILD)/horse OUT=$(FIGURES_OUT) bash experiments/figures.sh; \
-	else \
-	    echo "figures: no figure exists yet (experiments/figures.sh is not written); nothing was made"; \
-	fi
+	HORSE=$(BUILD)/horse GAIT_DIR=$(GAIT_TABLE) OUT=$(FIGURES_OUT) bash experiments/figures.sh
 
-# BENCH_GAIT: the gallop timed (the paper names 6.8 m/s; until the table has a stable
-# gait there, the fastest it has); BENCH_FLAGS=--figures also
+# BENCH_GAIT: the gallop timed (the paper names 6.8 m/s); BENCH_FLAGS=--figures also
 # times experiments/figures.sh --force (long: it redoes every figure).
-BENCH_GAIT ?= experiments/gaits/gallop-6.4.ini
+BENCH_GAIT ?= $(GAIT_TABLE)/gallop-6.8.ini
 BENCH_FLAGS ?=
 bench: all
 	$(BUILD)/horse bench $(BENCH_GAIT) --all $(BENCH_FLAGS) --json-out $(BUILD)/bench.json
@@ -67,7 +66,7 @@ bench: all
 # tests/reference/results.csv, what test_regression checks: the gait metrics and
 # energy residual of every committed gait with tolerances (docs/regression.md).
 # Rerun it after a deliberate change of the model, the numerics or the gaits.
-REFERENCE_GAITS ?= $(sort $(wildcard experiments/gaits/gallop-*.ini))
+REFERENCE_GAITS ?= $(sort $(wildcard $(GAIT_TABLE)/gallop-*.ini))
 REFERENCE_RESULTS ?= tests/reference/results.csv
 .PHONY: reference
 reference: all
@@ -83,6 +82,9 @@ gaits: all
 # The period-1 gallop followed across speed (pseudo-arclength continuation,
 # docs/orbit.md): experiments/continuation/gallop-branch.csv, which make figures
 # plots. About an hour; resumable (rerun it to continue an interrupted branch).
+# It follows the paper-valued table's family (experiments/gaits), not the gait
+# table's: from 6.8 m/s the soft-neck family's first step already changes a footfall's
+# order (docs/orbit.md, "Continuation across speed").
 CONTINUATION_GAITS ?= $(sort $(wildcard experiments/gaits/gallop-*.ini))
 CONTINUATION_BRANCH ?= experiments/continuation/gallop-branch.csv
 .PHONY: continuation
@@ -97,7 +99,7 @@ paper-deps:
 	    APT_FLAGS=--no-install-recommends
 
 paper: paper-deps figures
-	HORSE=$(BUILD)/horse FIGURES_OUT=$(FIGURES_OUT) bash paper/build.sh
+	HORSE=$(BUILD)/horse GAIT_DIR=$(GAIT_TABLE) FIGURES_OUT=$(FIGURES_OUT) bash paper/build.sh
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) paper/build

@@ -16,7 +16,6 @@
 #include "stability.h"
 #include "strides.h"
 
-#define MAX_SETS 256
 #define CHECK_OUTPUT_INTERVAL 0.002     /* s, sample spacing of the run */
 #define CHECK_ALPHA 0.05
 #define CYCLE_TIME 0.447                /* s, the paper's stride period (section 3.1) */
@@ -74,7 +73,7 @@ void usage_check(FILE *f)
 
 typedef struct check_args {
     const char *gait;
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
     int cycles;
     double transient;
@@ -101,6 +100,7 @@ static int parse_args(int argc, char **argv, check_args *a)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
+        const char *problem = NULL;
         double x;
         if (only_positional || arg[0] != '-' || strcmp(arg, "-") == 0) {
             if (a->gait)
@@ -130,12 +130,9 @@ static int parse_args(int argc, char **argv, check_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_number(v, 0, 1e6, &a->t_end) || a->t_end <= 0)
                 return bad_usage("--time: '%s' is not a time in (0, 1e6] s", v);
-        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=value", arg);
-            if (a->n_sets == MAX_SETS)
-                return bad_usage("more than %s --set options", "256");
-            a->sets[a->n_sets++] = v;
+        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
+            if (problem)
+                return bad_usage("%s", problem);
         } else {
             return bad_usage("unknown option '%s'", arg);
         }

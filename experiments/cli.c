@@ -32,6 +32,23 @@ int cli_option_value(int argc, char **argv, int *i, const char *name, const char
     return 1;
 }
 
+int cli_set_option(int argc, char **argv, int *i, const char **sets, int *n_sets,
+                   const char **problem)
+{
+    const char *v = NULL;
+    int missing = 0;
+    *problem = NULL;
+    if (!cli_option_value(argc, argv, i, "--set", &v, &missing))
+        return 0;
+    if (missing)
+        *problem = "--set needs section.key=value";
+    else if (*n_sets == CLI_MAX_SETS)
+        *problem = "more than 256 --set options";
+    else
+        sets[(*n_sets)++] = v;
+    return 1;
+}
+
 int cli_number(const char *s, double min, double max, double *out)
 {
     char *end;

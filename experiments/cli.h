@@ -16,6 +16,12 @@
 int cli_option_value(int argc, char **argv, int *i, const char *name, const char **value,
                      int *missing);
 
+/* "--set S.K=V" or "--set=S.K=V": returns 1 if argv[*i] is the option, which
+ * then goes to sets[*n_sets] (at most CLI_MAX_SETS) unless *problem names what
+ * is wrong with it; returns 0 (and *problem NULL) if argv[*i] is another one. */
+int cli_set_option(int argc, char **argv, int *i, const char **sets, int *n_sets,
+                   const char **problem);
+
 /* A whole finite number in [min, max]: 1 and *out set, else 0. */
 int cli_number(const char *s, double min, double max, double *out);
 

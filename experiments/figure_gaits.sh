@@ -3,6 +3,11 @@
 # agree, and by experiments/gaits.sh for the speeds it searches. Reads GAIT_DIR,
 # SPEEDS, FIG_GAIT and DISTURB_GAIT when set; sets:
 #
+#   GAIT_DIR       when unset: experiments/gaits/soft-neck, the gait table with the stance
+#                  neck spring at half the paper's value, the only fixed set we found that
+#                  gallops cleanly at all nine of the paper's speeds (docs/search.md). The
+#                  paper-valued table, experiments/gaits, lacks 7.8 m/s; GAIT_DIR=
+#                  experiments/gaits draws every figure from it instead.
 #   PAPER_SPEEDS   the paper's nine speeds (m/s), the goal of the gait table
 #   TABLE_SPEEDS   the gait table's speeds: the paper's and 7.6 m/s, the step of the
 #                  search's chain to 7.8 m/s (experiments/gaits.sh)
@@ -15,7 +20,7 @@
 
 PAPER_SPEEDS="5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8"
 TABLE_SPEEDS="5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8"
-GAIT_DIR=${GAIT_DIR:-experiments/gaits}
+GAIT_DIR=${GAIT_DIR:-experiments/gaits/soft-neck}
 MISSING_SPEEDS=""
 if [ -z "${SPEEDS:-}" ]; then
     SPEEDS=""

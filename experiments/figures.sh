@@ -4,7 +4,7 @@
 #   HORSE=build/horse bash experiments/figures.sh [--jobs N] [--force] [--list] [--data-only]
 #
 # Builds nothing. Runs the experiments of experiments/ (horse phases, sequence, disturb,
-# sweep, cut; then horse table) on the committed gaits experiments/gaits/gallop-U.ini, then
+# sweep, cut; then horse table) on the committed gaits GAIT_DIR/gallop-U.ini, then
 # the gnuplot scripts of figures/. Everything goes to figures/out/: the figures as
 # figN_*.pdf and .png (and the animation fig6_animation.gif), the experiments' CSV files in
 # figures/out/data/, the tables (CSV and LaTeX) in figures/out/tables/, one log a job in
@@ -28,7 +28,7 @@
 # FIG_GAIT (the gait of Figs. 2-6) and DISTURB_GAIT (Fig. 7), both by default gallop-6.8,
 # the paper's speed, or the fastest gait below it when 6.8 m/s has none
 # (experiments/figure_gaits.sh), GAIT_DIR (where the gallop-U.ini files are, default
-# experiments/gaits), OUT (default figures/out), BRANCH (the continuation branch that
+# experiments/gaits/soft-neck), OUT (default figures/out), BRANCH (the continuation branch that
 # fig_continuation plots, default experiments/continuation/gallop-branch.csv).
 set -uo pipefail
 
@@ -37,7 +37,6 @@ ROOT=$(pwd)
 
 HORSE=${HORSE:-build/horse}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-GAIT_DIR=${GAIT_DIR:-experiments/gaits}
 # SPEEDS, FIG_GAIT, DISTURB_GAIT and GAIT_NOTE.
 . experiments/figure_gaits.sh
 OUT=${OUT:-figures/out}

@@ -17,7 +17,6 @@
 #include "shooting.h"
 #include "stride_map.h"
 
-#define MAX_SETS 256
 #define MAX_CUTS STRIDE_MAP_MAX_CUTS
 
 void usage_orbit(FILE *f)
@@ -97,7 +96,7 @@ void usage_orbit(FILE *f)
 typedef struct orbit_args {
     const char *gait;
     const char *write_start;
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
     int segments, max_iter, follow, fit_from, average, strides;
     double tol, accuracy, coarse_accuracy, transient, fd_step;
@@ -137,6 +136,7 @@ static int parse_args(int argc, char **argv, orbit_args *a)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
+        const char *problem = NULL;
         if (arg[0] != '-' || strcmp(arg, "-") == 0) {
             if (a->gait)
                 return bad_usage("one gait file only (extra argument '%s')", arg);
@@ -206,12 +206,9 @@ static int parse_args(int argc, char **argv, orbit_args *a)
             if (missing || !v[0])
                 return bad_usage("%s needs a file name", arg);
             a->write_start = v;
-        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=value", arg);
-            if (a->n_sets == MAX_SETS)
-                return bad_usage("more than %s --set options", "256");
-            a->sets[a->n_sets++] = v;
+        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
+            if (problem)
+                return bad_usage("%s", problem);
         } else {
             return bad_usage("unknown option '%s'", arg);
         }

@@ -158,6 +158,7 @@ static int parse_args(int argc, char **argv, prec_args *a)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
+        const char *problem = NULL;
         if (arg[0] != '-') {
             if (a->n_gaits == MAX_GAITS)
                 return bad_usage("more than %s gait files", "16");
@@ -186,12 +187,9 @@ static int parse_args(int argc, char **argv, prec_args *a)
             if (missing || !cli_number(v, 1e-12, 1e-4, &a->reference))
                 return bad_usage("--reference: '%s' is not an accuracy in [1e-12, 1e-4]",
                                  missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=value", arg);
-            if (a->n_sets == CLI_MAX_SETS)
-                return bad_usage("more than %s --set options", "256");
-            a->sets[a->n_sets++] = v;
+        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
+            if (problem)
+                return bad_usage("%s", problem);
         } else {
             return bad_usage("unknown option '%s'", arg);
         }

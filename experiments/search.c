@@ -921,6 +921,7 @@ static int parse_args(int argc, char **argv, search_args *a)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
+        const char *problem = NULL;
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
             a->help = 1;
         } else if (strcmp(arg, "--resume") == 0) {
@@ -971,12 +972,9 @@ static int parse_args(int argc, char **argv, search_args *a)
                 return bad_usage("%s needs a value", arg);
             if (!cli_positive(v, 1e4, &a->eval_time))
                 return bad_usage("--eval-time: '%s' is not a time in (0, 10000] s", v);
-        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=value", arg);
-            if (a->n_sets == CLI_MAX_SETS)
-                return bad_usage("more than %s --set options", "256");
-            a->sets[a->n_sets++] = v;
+        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
+            if (problem)
+                return bad_usage("%s", problem);
         } else if (cli_option_value(argc, argv, &i, "--steady", &v, &missing)) {
             if (missing)
                 return bad_usage("%s needs a value", arg);

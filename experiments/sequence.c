@@ -98,6 +98,7 @@ static int parse_args(int argc, char **argv, seq_args *a)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
+        const char *problem = NULL;
         if (arg[0] != '-') {
             if (a->gait)
                 return bad_usage("one gait file only (extra argument '%s')", arg);
@@ -124,12 +125,9 @@ static int parse_args(int argc, char **argv, seq_args *a)
             if (missing || !cli_number(v, 1e-3, 1e5, &a->t_end))
                 return bad_usage("--time: '%s' is not a time in [0.001, 1e5] s",
                                  missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=value", arg);
-            if (a->n_sets == CLI_MAX_SETS)
-                return bad_usage("more than %s --set options", "256");
-            a->sets[a->n_sets++] = v;
+        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
+            if (problem)
+                return bad_usage("%s", problem);
         } else {
             return bad_usage("unknown option '%s'", arg);
         }

@@ -15,7 +15,6 @@
 #include "horse.h"
 #include "run_csv.h"
 
-#define MAX_SETS 256
 
 void usage_simulate(FILE *f)
 {
@@ -64,7 +63,7 @@ typedef struct sim_args {
     const char *out;
     const char *accuracy;
     const char *integrator;
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
     double t_end;
     double rate;               /* Hz, 0: not given (config's output_interval) */
@@ -89,6 +88,7 @@ static int parse_args(int argc, char **argv, sim_args *a)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *v = NULL;
         int missing = 0;
+        const char *problem = NULL;
         if (only_positional || arg[0] != '-' || strcmp(arg, "-") == 0) {
             if (a->gait)
                 return bad_usage("one gait file only (extra argument '%s')", arg);
@@ -125,12 +125,9 @@ static int parse_args(int argc, char **argv, sim_args *a)
             if (missing)
                 return bad_usage("%s needs a value", arg);
             a->integrator = v;
-        } else if (cli_option_value(argc, argv, &i, "--set", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=value", arg);
-            if (a->n_sets == MAX_SETS)
-                return bad_usage("more than %s --set options", "256");
-            a->sets[a->n_sets++] = v;
+        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
+            if (problem)
+                return bad_usage("%s", problem);
         } else {
             return bad_usage("unknown option '%s'", arg);
         }

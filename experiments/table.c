@@ -593,7 +593,7 @@ static int table_gaits(const char *dir, const gait_data *d, int n, int argc, cha
     t.caption = "The six unknowns searched at each speed (aerial target angles relative to "
                 "the trunk, + protracted; target foot velocities of eq. 2), and how many other "
                 "parameters differ from the first gait's (the paper holds them fixed).";
-    t.notes = "from the gait files experiments/gaits/gallop-U.ini";
+    t.notes = "from the gait files the written-by line names";
     const char *ch[] = { "speed_m_s", "hind1_angle_deg", "hind2_angle_deg", "fore1_angle_deg",
                          "fore2_angle_deg", "v_target_hind_m_s", "v_target_fore_m_s",
                          "other_keys_differing" };

@@ -5,7 +5,7 @@
 #   bash paper/build.sh        (make paper runs make figures first)
 #
 # Environment: FIGURES_OUT (the figures directory, default figures/out), HORSE (default
-# build/horse), GAIT_DIR (default experiments/gaits), SPEEDS, DISTURB_GAIT, FIG_GAIT:
+# build/horse), GAIT_DIR (default experiments/gaits/soft-neck), SPEEDS, DISTURB_GAIT, FIG_GAIT:
 # as experiments/figures.sh, with the same defaults (experiments/figure_gaits.sh).
 #
 # Generated into paper/build/ (with LaTeX's own files):
@@ -19,7 +19,6 @@ cd "$(dirname "$0")/.."
 
 OUT=${FIGURES_OUT:-figures/out}
 HORSE=${HORSE:-build/horse}
-GAIT_DIR=${GAIT_DIR:-experiments/gaits}
 . experiments/figure_gaits.sh
 B=paper/build
 T0=$SECONDS

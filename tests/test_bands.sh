@@ -17,7 +17,7 @@
 # noticed and taken off the list (here and in paper/reproduction.tex).
 # --tex FILE also writes the results as a LaTeX table (booktabs) for the report.
 #
-# The speeds are those of the gait table (CMakeLists.txt, HORSE_GAIT_SPEEDS), and 5.2,
+# The speeds are those of the gait table (CMakeLists.txt, HORSE_TABLE_SPEEDS), and 5.2,
 # 6.8 and 7.4 m/s (the paper's disturbance experiments) when their gaits exist. The
 # band gait_table fails, naming them, while any of the paper's nine speeds has no gait.
 #
@@ -67,12 +67,11 @@ set -u
 # Bands whose failure is a known difference of this reproduction, with its likely
 # cause. Keep in step with the list of differences in paper/reproduction.tex.
 declare -A KNOWN=(
-    [gait_table]="no gait yet at 7.8 m/s: with the first searches' fore-angle range [-0.3, 0.9] rad no gait at 6.8 m/s or above passed (the candidates in experiments/gaits/unstable/ grow a period-2 oscillation in which hind1 lands before its retraction on alternate strides); with fore angles up to 1.3 rad and 30 s evaluations 6.8, 7.2 and 7.4 m/s pass, and with the hind angles widened too 7.6 m/s; at 7.8 m/s the best candidates pass the paper's test after 5 s but not ours after 40 s (experiments/gaits/unstable/gallop-7.8.ini: 39 of 45 cycles clean), or run more than 2 % slow (docs/search.md)"
-    [onset_hind1]="hind1 starts retracting at 88-94 % of the aerial time at 5.2-7.4 m/s, later than the horse's 80 %, and at 5.0 and 7.6 m/s at 97 and 95 %, just outside the band: at 7.6 m/s the margin between retraction and touchdown is down to 3-15 ms; at 5.0 m/s the gait, whose search also settled the fixed parameters, retracts hind1 only about 5 ms before it lands (the search rewards margins up to 20 ms)"
-    [onset_hind2]="hind2 starts retracting when hind1 passes the perpendicular to the rump (the paper's trigger), which comes at about 40 % of the time between the hind footfalls, not the horse's 60 %: our hind1 reaches the perpendicular early in its stance"
-    [onset_fore1]="fore1 starts 37 ms after hind1 (the paper's delay) and hind1 starts only 10-20 ms before it lands, so fore1 starts about 20 ms after hind1's footfall, 20-40 % into the hind1-fore1 interval; the paper's own delays give the same unless hind1 retracts more than 60 ms before it lands"
-    [onset_fore2]="fore2 starts retracting when fore1 passes the perpendicular to the body (the paper's trigger); as a fraction of the time between the fore footfalls that comes earlier with speed, 75 % at 5.0 m/s to 58-59 % at 6.0-6.4 m/s, and at 6.8-7.6 m/s, whose fore2 aerial targets (0.99-1.09 rad, the widened range) put the fore2 foot further forward so that it lands later, at 45-49 %, below the band"
-    [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at most speeds: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
+    [onset_hind1]="hind1 starts retracting at 89-94 % of the aerial time at 5.0-5.6 and 7.2-7.6 m/s, later than the horse's 80 %, and at 96-99 % at 6.0, 6.4, 6.8 and 7.8 m/s, just outside the band: the search rewards a margin between retraction and touchdown only up to 20 ms, and the gaits of the soft-neck table came out with 0-17 ms (the least over a 30 s search run), 0 and 2.5 ms at 6.4 and 6.0 m/s"
+    [onset_hind2]="hind2 starts retracting when hind1 passes the perpendicular to the rump (the paper's trigger), which comes at 37-50 % of the time between the hind footfalls, not the horse's 60 %: our hind1 reaches the perpendicular early in its stance"
+    [onset_fore1]="fore1 starts 37 ms after hind1 (the paper's delay) and hind1 starts only a few ms before it lands, so fore1 starts soon after hind1's footfall, 24-43 % into the hind1-fore1 interval; the paper's own delays give the same unless hind1 retracts more than 60 ms before it lands"
+    [onset_fore2]="fore2 starts retracting when fore1 passes the perpendicular to the body (the paper's trigger); as a fraction of the time between the fore footfalls that is 67-71 % up to 6.4 m/s, inside the band, and 45-46 % at 6.8-7.8 m/s, below it, where the fore2 aerial targets of the widened range (1.04-1.10 rad) put the fore2 foot further forward so that it lands later"
+    [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at every speed but 7.8 m/s: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
 known_mode=0

@@ -3,13 +3,13 @@
 # naming the problem; a quantity that moved fails (exit 1) naming the gait,
 # the quantity and both values; a column this binary does not compute is
 # named and skipped; settings that differ from the file's are refused.
-# One gait run (the first row of tests/reference/results.csv).
-# Usage: test_regress_cli.sh HORSE_BINARY SOURCE_DIR
+# One gait run (the first row of tests/reference/results.csv, from GAIT_DIR).
+# Usage: test_regress_cli.sh HORSE_BINARY SOURCE_DIR GAIT_DIR
 set -u
 horse=$1
 src=$2
+gaits=$3
 results=$src/tests/reference/results.csv
-gaits=$src/experiments/gaits
 passed=0
 failed=0
 pass() { passed=$((passed + 1)); }
