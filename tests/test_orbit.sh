@@ -20,8 +20,8 @@
 # (f) the Fig. 7 recovery follows the soft ground's multipliers: the start file run on
 #     the 698 kN/m ground (--follow 40, the decay fitted over all 40 cycles) approaches
 #     the soft ground's cycle by its max_modulus per cycle, within 0.03 (docs/orbit.md:
-#     0.8320 against 0.8305 at 5.2 m/s and accuracy 1e-10; the test runs both at 1e-8:
-#     0.8313 against 0.8339).
+#     0.8320 against 0.8305 at 5.2 m/s with the paper's neck spring; 0.7924 against
+#     0.7876 at 6.8 m/s on the soft-neck table).
 # Usage: test_orbit.sh [--reference RESULTS.csv] HORSE_BINARY GAIT_DIR SPEED...
 set -u
 reference=""
@@ -145,13 +145,15 @@ EOF
         "a 0.002 rad/s pitch-rate disturbance (cycles 10-40)" && pass || failed=$((failed + 1))
     # (f) Fig. 7 on the cycle: the stiff ground's cycle state with the soft ground under
     # it (the section is in the air, so this is the paper's cut) approaches the soft
-    # ground's cycle at that cycle's dominant multiplier. Both at accuracy 1e-8 (CI's
-    # time): the modulus moves by about 0.003 from 1e-10, a tenth of the bound.
-    soft=(--set ground.k_z=698000 --set ground.k_x=698000 --accuracy 1e-8)
-    "$horse" orbit "$gait" "${soft[@]}" --tol 1e-6 --json > "$tmp/soft.json"
+    # ground's cycle at that cycle's dominant multiplier. The soft cycle at the
+    # default accuracy, 1e-10, as in (b): at 1e-8 its largest modulus at 6.8 m/s came
+    # out 0.818-0.842, depending on where Newton started, against 0.788 at 1e-10. The
+    # run after the cut at 1e-8 (CI's time): its decay moves by 1e-4 from 1e-10.
+    soft=(--set ground.k_z=698000 --set ground.k_x=698000)
+    "$horse" orbit "$gait" "${soft[@]}" --json > "$tmp/soft.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit on the soft ground, exit $status"; continue; fi
-    "$horse" orbit "$start" "${soft[@]}" --follow 40 --json > "$tmp/cut.json"
+    "$horse" orbit "$start" "${soft[@]}" --accuracy 1e-8 --follow 40 --json > "$tmp/cut.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow after the cut, exit $status"; continue; fi
     decay_check "$tmp/cut.json" "$tmp/soft.json" \
