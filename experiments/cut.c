@@ -56,7 +56,8 @@ void usage_cut(FILE *f)
             "and the Fig. 7 cut (964 -> 698 kN/m, 27.6 %%).\n"
             "\n"
             "--disturbance KIND makes the same search for another disturbance, at the\n"
-            "same moment, the ground stiffness unchanged (defaults: --max, --tolerance):\n"
+            "same moment, the ground stiffness unchanged, for the strict criterion only\n"
+            "(each trial's comment line still gives both; defaults: --max, --tolerance):\n"
             "  stiffness  the cut above, a fraction (0.9, 0.02)\n"
             "  push       forward velocity added to the whole horse, m/s (2, 0.05)\n"
             "  pull       the same backward, m/s (2, 0.05)\n"
@@ -80,8 +81,7 @@ void usage_cut(FILE *f)
             "unstable or none), survived_20pct, recovery_cycles_20pct, survived_fig7,\n"
             "recovery_cycles_fig7 (-1: not recovered); then trials, paper_cut.\n"
             "With a push, pull or step: gait, speed_m_s, disturbance, unit, cut_time_s;\n"
-            "then baseline_stable, largest, first_failed, failed_by (and again _paper);\n"
-            "then trials.\n"
+            "then baseline_stable, largest, first_failed, failed_by (strict), trials.\n"
             "\n"
             "exit status: 0 done (whatever the gaits survived), 2 bad input, 1 failure,\n"
             "130 interrupted.\n");
@@ -190,7 +190,16 @@ static int parse_args(int argc, char **argv, cut_args *a)
 /* Criteria: 0 the paper's test alone (no significant trend), 1 strict (also
  * every cycle of the window clean, as horse check). */
 #define N_CRIT 2
+#define CRIT_STRICT 1
 static const char *const crit_suffix[N_CRIT] = { "_paper", "" };
+
+/* The criteria searched for a largest value, strict first: both for the paper's
+ * stiffness cut; for a push, pull or step only the strict one (each trial still
+ * records both), since a second bisection about doubles the trials. */
+static int lowest_crit(int kind)
+{
+    return kind == KIND_STIFFNESS ? 0 : CRIT_STRICT;
+}
 
 typedef struct trial {
     double cut;                 /* fraction */
@@ -392,7 +401,7 @@ static int assess(const cut_args *a, const char *gait, gait_result *g, char *err
     cli_gait_stem(gait, g->gait, sizeof g->gait);
     g->speed = cfg.gait.speed;
     g->k_ground = cfg.ground.k_z;
-    for (int c = N_CRIT - 1; c >= 0; c--)
+    for (int c = N_CRIT - 1; c >= lowest_crit(a->kind); c--)
         if ((rc = largest_survived(a, &cfg, g, c, err, errlen)))
             return rc;
     return 0;
@@ -433,27 +442,20 @@ static void write_cut_rows(FILE *f, const cut_args *a, const gait_result *res)
     }
 }
 
-/* A push, pull or step: the magnitude in its unit, no paper columns. */
+/* A push, pull or step: the magnitude in its unit, the strict criterion only. */
 static void write_disturbance_rows(FILE *f, const cut_args *a, const gait_result *res)
 {
-    fputs("gait,speed_m_s,disturbance,unit,cut_time_s", f);
-    for (int c = N_CRIT - 1; c >= 0; c--) {
-        const char *x = crit_suffix[c];
-        fprintf(f, ",baseline_stable%s,largest%s,first_failed%s,failed_by%s", x, x, x, x);
-    }
-    fputs(",trials\n", f);
+    fputs("gait,speed_m_s,disturbance,unit,cut_time_s,baseline_stable,largest,first_failed,"
+          "failed_by,trials\n", f);
     for (int g = 0; g < a->n_gaits; g++) {
         const gait_result *r = &res[g];
         fprintf(f, "%s,%g,%s,%s,%g", r->gait, r->speed, kinds[a->kind].name,
                 kinds[a->kind].unit, a->cut_time);
-        for (int c = N_CRIT - 1; c >= 0; c--) {
-            const crit_result *q = &r->crit[c];
-            fprintf(f, ",%d", q->baseline);
-            num(f, q->largest);
-            num(f, q->first_failed);
-            fprintf(f, ",%s", q->failed_by);
-        }
-        fprintf(f, ",%d\n", r->n_trials);
+        const crit_result *q = &r->crit[CRIT_STRICT];
+        fprintf(f, ",%d", q->baseline);
+        num(f, q->largest);
+        num(f, q->first_failed);
+        fprintf(f, ",%s,%d\n", q->failed_by, r->n_trials);
     }
 }
 
@@ -528,7 +530,7 @@ int cmd_cut(int argc, char **argv)
     }
     for (int g = 0; g < a.n_gaits; g++) {
         const gait_result *r = &res[g];
-        for (int c = N_CRIT - 1; c >= 0; c--) {
+        for (int c = N_CRIT - 1; c >= lowest_crit(a.kind); c--) {
             const crit_result *q = &r->crit[c];
             const char *name = c ? "strict" : "paper's test";
             if (!q->baseline)

@@ -625,7 +625,7 @@ static int table_robustness(const char *dir, const char *results, const gait_dat
     t.name = "table_robustness";
     t.caption = "Robustness of our gaits: the largest disturbance after which a 20-cycle window "
                 "starting at most 20 cycles later passes the stability test with every cycle "
-                "clean (trends: by the trend test alone), each applied at the first moment "
+                "clean (for the cut also by the trend test alone: trends), each applied at the first moment "
                 "after 5 s with every foot in the air: a cut of the ground stiffness, a "
                 "forward or backward push (velocity added to the whole horse; 1 m/s is an "
                 "impulse of 135 N s), a step down. |mu|: the largest non-trivial Floquet "
@@ -633,29 +633,25 @@ static int table_robustness(const char *dir, const char *results, const gait_dat
                 "-- where it does not converge; above 1 the gait circles an unstable cycle).";
     t.notes = "sources: horse cut --disturbance stiffness|push|pull|step (DIR/{cut,push,pull,step});\n"
               "floquet_max_abs of the regression reference (tests/reference/results.csv)";
-    const char *ch[] = { "speed_m_s", "cut_pct", "cut_paper_pct", "push_m_s", "push_paper_m_s",
-                         "pull_m_s", "pull_paper_m_s", "step_cm", "step_paper_cm",
-                         "floquet_max_abs" };
-    const char *th[] = { "$U$ (m/s)", "cut (\\%)", "trends", "push (m/s)", "trends",
-                         "pull (m/s)", "trends", "step (cm)", "trends", "$|\\mu|_{max}$" };
-    set_heads(&t, ch, th, 10);
+    const char *ch[] = { "speed_m_s", "cut_pct", "cut_paper_pct", "push_m_s", "pull_m_s",
+                         "step_cm", "floquet_max_abs" };
+    const char *th[] = { "$U$ (m/s)", "cut (\\%)", "trends", "push (m/s)", "pull (m/s)",
+                         "step (cm)", "$|\\mu|_{max}$" };
+    set_heads(&t, ch, th, 7);
     for (int g = 0; g < n; g++) {
         cell(&t, 0, "%.1f", sw(&d[g], "speed_m_s"));
         cell(&t, 1, "%.0f", 100.0 * csv_number(&d[g].cut, 0, "largest_cut"));
         cell(&t, 2, "%.0f", 100.0 * csv_number(&d[g].cut, 0, "largest_cut_paper"));
         cell(&t, 3, "%.2f", csv_number(&d[g].push, 0, "largest"));
-        cell(&t, 4, "%.2f", csv_number(&d[g].push, 0, "largest_paper"));
-        cell(&t, 5, "%.2f", csv_number(&d[g].pull, 0, "largest"));
-        cell(&t, 6, "%.2f", csv_number(&d[g].pull, 0, "largest_paper"));
-        cell(&t, 7, "%.1f", 100.0 * csv_number(&d[g].step, 0, "largest"));
-        cell(&t, 8, "%.1f", 100.0 * csv_number(&d[g].step, 0, "largest_paper"));
+        cell(&t, 4, "%.2f", csv_number(&d[g].pull, 0, "largest"));
+        cell(&t, 5, "%.1f", 100.0 * csv_number(&d[g].step, 0, "largest"));
         double mu = NAN;
         for (int r = 0; r < ref.n_rows; r++) {
             const char *name = csv_text(&ref, r, "gait");
             if (name && strcmp(name, d[g].stem) == 0)
                 mu = csv_number(&ref, r, "floquet_max_abs");
         }
-        cell(&t, 9, "%.3f", mu);
+        cell(&t, 6, "%.3f", mu);
         t.n_rows++;
     }
     csv_free(&ref);

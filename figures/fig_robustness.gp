@@ -1,8 +1,8 @@
 # Beyond the paper (issue 5): the robustness map of our gaits against speed. The largest
 # ground-stiffness cut, forward and backward push and step down each gait survives (a new
-# stable limit cycle within 20 cycles, every cycle clean; open symbols: the trend test
-# alone), and the largest Floquet multiplier modulus of its period-1 cycle (above 1
-# from 6.4 m/s, where the gaits circle an unstable cycle: docs/orbit.md).
+# stable limit cycle within 20 cycles, every cycle clean; for the cut, open symbols: the
+# trend test alone), and the largest Floquet multiplier modulus of its period-1 cycle
+# (above 1 the gait circles an unstable cycle: docs/orbit.md).
 # Data: horse table --robustness (table_robustness.csv).
 figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
@@ -17,7 +17,7 @@ do for [fmt in 'pdf png'] {
     set xlabel 'speed (m/s)'
     set key top right opaque box lc rgb '#cccccc' samplen 1.5 spacing 1.0
     set label 90 '{/*0.75 Each disturbance at the first moment after 5 s with every foot in the air. Push: velocity added to the whole horse (1 m/s = 135 N s).}' at screen 0.01, screen 0.05 left
-    set label 91 '{/*0.75 Filled: a 20-cycle window with every cycle clean passes the stability test; open: the trend test alone. |{/Symbol m}|: make reference (horse orbit).}' at screen 0.01, screen 0.015 left
+    set label 91 '{/*0.75 Filled: a 20-cycle window with every cycle clean passes the stability test; open (cut): the trend test alone. |{/Symbol m}|: make reference (horse orbit).}' at screen 0.01, screen 0.015 left
 
     set title '(a) ground-stiffness cut'
     set ylabel 'largest cut (%)'
@@ -33,14 +33,11 @@ do for [fmt in 'pdf png'] {
     set ylabel 'largest push (m/s)'
     set yrange [0:*]
     plot r using 'speed_m_s':'push_m_s' with linespoints pt 7 ps 1.2 lc rgb '#2166ac' title 'forward', \
-         r using 'speed_m_s':'push_paper_m_s' with points pt 6 ps 1.5 lc rgb '#2166ac' notitle, \
-         r using 'speed_m_s':'pull_m_s' with linespoints pt 5 ps 1.2 lc rgb '#ef8a62' title 'backward', \
-         r using 'speed_m_s':'pull_paper_m_s' with points pt 4 ps 1.5 lc rgb '#ef8a62' notitle
+         r using 'speed_m_s':'pull_m_s' with linespoints pt 5 ps 1.2 lc rgb '#ef8a62' title 'backward'
 
     set title '(c) step down'
     set ylabel 'largest step (cm)'
-    plot r using 'speed_m_s':'step_cm' with linespoints pt 7 ps 1.2 lc rgb '#222222' title 'clean', \
-         r using 'speed_m_s':'step_paper_cm' with points pt 6 ps 1.5 lc rgb '#222222' title 'trends'
+    plot r using 'speed_m_s':'step_cm' with linespoints pt 7 ps 1.2 lc rgb '#222222' notitle
 
     set title '(d) largest Floquet multiplier'
     set ylabel '|{/Symbol m}|_{max}'

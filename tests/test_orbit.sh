@@ -42,7 +42,8 @@ failed=0
 pass() { passed=$((passed + 1)); }
 fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+soft_pid=""
+trap '[ -z "$soft_pid" ] || kill "$soft_pid" 2>/dev/null; rm -rf "$tmp"' EXIT
 
 # Bad input is refused before any shooting: exit 2, the option named, nothing printed.
 for args in "--strides 3" "--strides 0" "--strides 2 --average 4"; do
@@ -74,12 +75,19 @@ EOF
 }
 
 for u in "${speeds[@]}"; do
+    # A speed left early (a failure above) leaves its soft-ground shooting behind.
+    if [ -n "$soft_pid" ]; then kill "$soft_pid" 2>/dev/null; wait "$soft_pid"; soft_pid=""; fi
     gait=$dir/gallop-$u.ini
     if [ ! -f "$gait" ]; then
         fail "$gait is missing from the gait table"
         continue
     fi
     start=$tmp/start-$u.ini
+    # (f)'s soft-ground cycle needs nothing from (b)-(e): it runs beside them, on a
+    # second core when there is one (the longest shooting of this test).
+    soft=(--set ground.k_z=698000 --set ground.k_x=698000)
+    "$horse" orbit "$gait" "${soft[@]}" --json > "$tmp/soft.json" &
+    soft_pid=$!
     "$horse" orbit "$gait" --json --write-start "$start" > "$tmp/orbit.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit exit $status"; continue; fi
@@ -149,9 +157,9 @@ EOF
     # default accuracy, 1e-10, as in (b): at 1e-8 its largest modulus at 6.8 m/s came
     # out 0.818-0.842, depending on where Newton started, against 0.788 at 1e-10. The
     # run after the cut at 1e-8 (CI's time): its decay moves by 1e-4 from 1e-10.
-    soft=(--set ground.k_z=698000 --set ground.k_x=698000)
-    "$horse" orbit "$gait" "${soft[@]}" --json > "$tmp/soft.json"
+    wait "$soft_pid"
     status=$?
+    soft_pid=""
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit on the soft ground, exit $status"; continue; fi
     "$horse" orbit "$start" "${soft[@]}" --accuracy 1e-8 --follow 40 --json > "$tmp/cut.json"
     status=$?
