@@ -573,6 +573,19 @@ int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy
     int rc = autonomous_gallop(gait, cfg);
     if (rc == HORSE_EXIT_OK)
         rc = solve(&a, cfg, &sol);
+    if (rc == HORSE_EXIT_FAILURE) {
+        /* Where that start fails (on the soft-neck table Newton stalled just
+         * above the tolerance at 7.2 and 7.6 m/s), horse orbit's own: one
+         * stride after 20 s, 8 segments. The cycle is the same one. */
+        orbit_args d;
+        default_args(&d);
+        a.transient = d.transient;
+        a.average = d.average;
+        a.segments = d.segments;
+        fprintf(stderr, "horse regress: %s: again from one stride after %g s, %d segments\n",
+                gait, a.transient, a.segments);
+        rc = solve(&a, cfg, &sol);
+    }
     *max_modulus = rc == HORSE_EXIT_OK ? sol.res.max_modulus : NAN;
     return rc;
 }
