@@ -37,7 +37,9 @@ do for [fmt in 'pdf png'] {
 
     set title '(c) step down'
     set ylabel 'largest step (cm)'
+    unset key
     plot r using 'speed_m_s':'step_cm' with linespoints pt 7 ps 1.2 lc rgb '#222222' notitle
+    set key opaque box
 
     set title '(d) largest Floquet multiplier'
     set ylabel '|{/Symbol m}|_{max}'
