@@ -126,7 +126,19 @@ stem() {
     echo "${b%.ini}"
 }
 
-# Longest first: the cut searches, then Fig. 7, then the single runs.
+# Longest first: the work-precision study (the longest single job, so that it
+# does not run alone at the end), the cut searches, then Fig. 7, then the single runs.
+# The work-precision study of the integrators (horse precision; docs/figures.md):
+# PRECISION_GAITS, gait stems, default gallop-5.2; 6-7 minutes of one core each (CI's
+# time: PRECISION_GAITS="gallop-5.2 gallop-6.8" adds the figures' gait).
+PRECISION_GAITS=${PRECISION_GAITS:-gallop-5.2}
+if [ $DATA_ONLY = 0 ]; then
+    for s in $PRECISION_GAITS; do
+        [ -f "$GAIT_DIR/$s.ini" ] || die "$GAIT_DIR/$s.ini (PRECISION_GAITS) does not exist"
+        add_job "precision $s" "$DATA/precision/$s.csv" "$GAIT_DIR/$s.ini $HORSE" \
+            "$HORSE precision $GAIT_DIR/$s.ini --out $DATA/precision"
+    done
+fi
 for g in "${GAITS[@]}"; do
     s=$(stem "$g")
     add_job "cut $s" "$DATA/cut/$s.csv" "$g $HORSE" \
@@ -147,17 +159,6 @@ if [ $DATA_ONLY = 0 ] || [ -f "$GAIT_DIR/$DISTURB_GAIT.ini" ]; then
 add_job "disturb $DISTURB_GAIT" "$DATA/disturb/$DISTURB_GAIT/disturb_summary.csv" \
     "$GAIT_DIR/$DISTURB_GAIT.ini $HORSE" \
     "$HORSE disturb $GAIT_DIR/$DISTURB_GAIT.ini --out $DATA/disturb/$DISTURB_GAIT"
-fi
-# The work-precision study of the integrators (horse precision; docs/figures.md):
-# PRECISION_GAITS, gait stems, default gallop-5.2; 6-7 minutes of one core each (CI's
-# time: PRECISION_GAITS="gallop-5.2 gallop-6.8" adds the figures' gait).
-PRECISION_GAITS=${PRECISION_GAITS:-gallop-5.2}
-if [ $DATA_ONLY = 0 ]; then
-    for s in $PRECISION_GAITS; do
-        [ -f "$GAIT_DIR/$s.ini" ] || die "$GAIT_DIR/$s.ini (PRECISION_GAITS) does not exist"
-        add_job "precision $s" "$DATA/precision/$s.csv" "$GAIT_DIR/$s.ini $HORSE" \
-            "$HORSE precision $GAIT_DIR/$s.ini --out $DATA/precision"
-    done
 fi
 for g in "${GAITS[@]}"; do
     s=$(stem "$g")
