@@ -573,17 +573,20 @@ int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy
     int rc = autonomous_gallop(gait, cfg);
     if (rc == HORSE_EXIT_OK)
         rc = solve(&a, cfg, &sol);
-    if (rc == HORSE_EXIT_FAILURE) {
-        /* Where that start fails (on the soft-neck table Newton stalled just
-         * above the tolerance at 7.2 and 7.6 m/s), horse orbit's own: one
-         * stride after 20 s, 8 segments. The cycle is the same one. */
-        orbit_args d;
-        default_args(&d);
-        a.transient = d.transient;
-        a.average = d.average;
+    /* Where that fails (on the soft-neck table Newton stalled just above the
+     * tolerance at 7.2 and 7.6 m/s), the same start with horse orbit's 8
+     * segments, then horse orbit's own start: one stride after 20 s. The
+     * cycle is the same one. */
+    orbit_args d;
+    default_args(&d);
+    for (int k = 0; k < 2 && rc == HORSE_EXIT_FAILURE; k++) {
         a.segments = d.segments;
-        fprintf(stderr, "horse regress: %s: again from one stride after %g s, %d segments\n",
-                gait, a.transient, a.segments);
+        if (k == 1) {
+            a.transient = d.transient;
+            a.average = d.average;
+        }
+        fprintf(stderr, "horse regress: %s: again from the mean of %d stride(s) after %g s, "
+                        "%d segments\n", gait, a.average, a.transient, a.segments);
         rc = solve(&a, cfg, &sol);
     }
     *max_modulus = rc == HORSE_EXIT_OK ? sol.res.max_modulus : NAN;
