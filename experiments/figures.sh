@@ -126,11 +126,11 @@ stem() {
     echo "${b%.ini}"
 }
 
-# Longest first: the work-precision study (the longest single job, so that it
-# does not run alone at the end), the cut searches, then Fig. 7, then the single runs.
-# The work-precision study of the integrators (horse precision; docs/figures.md):
-# PRECISION_GAITS, gait stems, default gallop-5.2; 6-7 minutes of one core each (CI's
-# time: PRECISION_GAITS="gallop-5.2 gallop-6.8" adds the figures' gait).
+# Longest first: the work-precision study of the integrators (horse precision;
+# docs/figures.md), the longest single job, so that it does not run alone at the end;
+# then the cut searches, Fig. 7 and the single runs. PRECISION_GAITS: gait stems,
+# default gallop-5.2; 2.5-3.5 minutes of one core each (CI's time:
+# PRECISION_GAITS="gallop-5.2 gallop-6.8" adds the figures' gait).
 PRECISION_GAITS=${PRECISION_GAITS:-gallop-5.2}
 if [ $DATA_ONLY = 0 ]; then
     for s in $PRECISION_GAITS; do

@@ -625,8 +625,9 @@ static int table_robustness(const char *dir, const char *results, const gait_dat
     t.name = "table_robustness";
     t.caption = "Robustness of our gaits: the largest disturbance after which a 20-cycle window "
                 "starting at most 20 cycles later passes the stability test with every cycle "
-                "clean (for the cut also by the trend test alone: trends), each applied at the first moment "
-                "after 5 s with every foot in the air: a cut of the ground stiffness, a "
+                "clean (for the cut also by the trend test alone: trends), each applied at "
+                "the first moment after 5 s with every foot in the air: a cut of the ground "
+                "stiffness, a "
                 "forward or backward push (velocity added to the whole horse; 1 m/s is an "
                 "impulse of 135 N s), a step down. |mu|: the largest non-trivial Floquet "
                 "multiplier modulus of the gait's period-1 cycle (horse orbit, make reference; "
