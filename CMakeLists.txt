@@ -254,7 +254,8 @@ target_sources(horse_experiments PRIVATE experiments/orbit.c experiments/stride_
     experiments/continuation.c)
 target_link_libraries(horse_experiments PUBLIC horse_shooting)
 
-# (a) the solver on flows with a known cycle; (b) each gait of
+# test_shooting: the solver on flows with a known cycle. test_orbit: (a) the
+# reference records a stable cycle for every gait of the table; (b) each gait of
 # HORSE_ORBIT_SPEEDS has a converged orbit with all non-trivial multipliers
 # inside the unit circle, (c) a run started from the orbit's --write-start
 # file stays on it, and (d) its largest multiplier is the reference file's.

@@ -1,5 +1,10 @@
 #!/usr/bin/env bash
 # Periodic orbits of the committed gaits (docs/orbit.md):
+# (a) with --reference RESULTS.csv: every gait of GAIT_DIR has a row there whose
+#     floquet_max_abs (the cycle make reference converged with horse regress's
+#     starts) plus its tol_floquet_max_abs is below 1: the record says every
+#     committed gait's period-1 cycle is stable. (b)-(f) recompute it for SPEED...;
+#     test_regression checks that each row's other columns still fit its gait.
 # (b) `horse orbit` converges, to a residual below its tolerance (1e-8 in the
 #     state's units), with the trivial multiplier within 1e-3 of 1 along the
 #     flow and every other multiplier inside the unit circle;
@@ -44,6 +49,28 @@ fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
 tmp=$(mktemp -d)
 soft_pid=""
 trap '[ -z "$soft_pid" ] || kill "$soft_pid" 2>/dev/null; rm -rf "$tmp"' EXIT
+
+# (a) The reference's record of every gait in the table.
+if [ -n "$reference" ]; then
+    for gait in "$dir"/gallop-*.ini; do
+        stem=$(basename "$gait" .ini)
+        if python3 - "$reference" "$stem" <<'EOF'
+import csv, sys
+rows = [r for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("#"))
+        if r["gait"] == sys.argv[2]]
+if not rows or not rows[0]["floquet_max_abs"]:
+    print("FAILED: %s has no floquet_max_abs for %s" % (sys.argv[1], sys.argv[2]))
+    sys.exit(1)
+mu, tol = float(rows[0]["floquet_max_abs"]), float(rows[0]["tol_floquet_max_abs"])
+print("%s: floquet_max_abs %.4f +- %.4f in %s" % (sys.argv[2], mu, tol, sys.argv[1]))
+if not mu + tol < 1:
+    print("FAILED: %s: floquet_max_abs %.4f + tol %.4f is not below 1: its cycle is not "
+          "stable by the record" % (sys.argv[2], mu, tol))
+    sys.exit(1)
+EOF
+        then pass; else failed=$((failed + 1)); fi
+    done
+fi
 
 # Bad input is refused before any shooting: exit 2, the option named, nothing printed.
 for args in "--strides 3" "--strides 0" "--strides 2 --average 4"; do
