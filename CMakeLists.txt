@@ -261,8 +261,8 @@ target_link_libraries(horse_experiments PUBLIC horse_shooting)
 # file stays on it, and (d) its largest multiplier is the reference file's.
 # HORSE_ORBIT_SPEEDS: gaits of the table (HORSE_TABLE_DIR) whose period-1 orbit Newton
 # converges on from one stride. By default 6.8 m/s, the gait of Fig. 7 (about 12
-# minutes on a shared 2-core machine). At 5.2 m/s (b)-(e) pass, but Newton found no
-# period-1 cycle on the soft ground from the gait's start (at accuracy 1e-8); the
+# minutes on a shared 2-core machine). At 5.2 and 7.8 m/s (b)-(e) pass, but Newton
+# found no period-1 cycle on the soft ground from the gait's start (at 1e-8); the
 # table's other multipliers are in tests/reference/results.csv (docs/orbit.md).
 set(HORSE_ORBIT_SPEEDS 6.8 CACHE STRING "Gait speeds test_orbit converges the orbit of")
 horse_c_test(test_shooting tests/test_shooting.c "unit;orbit" 60 horse_shooting)
