@@ -372,25 +372,19 @@ static void print_json(FILE *f, const outcome *o)
 /* Means over the tested cycles (also for fewer than 3). */
 static void means(outcome *o)
 {
-    double time = 0, length = 0, sq = 0;
+    double time = 0, length = 0;
     o->clean = 0;
     o->min_duration = o->n > 0 ? INFINITY : NAN;
     o->max_duration = o->n > 0 ? -INFINITY : NAN;
     for (int k = 0; k < o->n; k++) {
         const stride_record *r = &o->log->strides[o->first + k];
         time += r->duration;
-        sq += r->duration * r->duration;
         length += r->length;
         o->clean += r->clean != 0;
         o->min_duration = fmin(o->min_duration, r->duration);
         o->max_duration = fmax(o->max_duration, r->duration);
     }
-    if (o->n > 1) {
-        double m = time / o->n, var = (sq - o->n * m * m) / (o->n - 1);
-        o->sd_duration = sqrt(var > 0 ? var : 0);
-    } else {
-        o->sd_duration = NAN;
-    }
+    o->sd_duration = stride_duration_sd(o->log, o->first, o->n);
     o->mean_speed = time > 0 ? length / time : NAN;
     o->stride_frequency = time > 0 ? o->n / time : NAN;
     o->mean_length = o->n > 0 ? length / o->n : NAN;

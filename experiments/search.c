@@ -337,22 +337,13 @@ static double fitness_sum(const search *s, int clean, double t_end, double margi
  * gallops that all alternate strongly. */
 static double steadiness(const stride_log *log, double t_from)
 {
-    double sum = 0.0, sum2 = 0.0;
-    int n = 0;
-    for (int i = 0; i < log->count; i++)
-        if (log->strides[i].t_start >= t_from) {
-            sum += log->strides[i].duration;
-            n++;
-        }
+    int first = 0;      /* the strides are in time order */
+    while (first < log->count && log->strides[first].t_start < t_from)
+        first++;
+    int n = log->count - first;
     if (n < STEADY_MIN_STRIDES)
         return 0.0;
-    double mean = sum / n;
-    for (int i = 0; i < log->count; i++)
-        if (log->strides[i].t_start >= t_from) {
-            double d = log->strides[i].duration - mean;
-            sum2 += d * d;
-        }
-    return 1.0 / (1.0 + sqrt(sum2 / (n - 1)) / STEADY_SCALE);
+    return 1.0 / (1.0 + stride_duration_sd(log, first, n) / STEADY_SCALE);
 }
 
 /* Score one candidate. Returns 0 when done, 1 when interrupted (no result),

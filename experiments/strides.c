@@ -238,3 +238,20 @@ int stride_log_clean_count(const stride_log *log)
         n += log->strides[k].clean != 0;
     return n;
 }
+
+double stride_duration_sd(const stride_log *log, int first, int n)
+{
+    if (n < 2)
+        return NAN;
+    /* Two passes: the durations differ by 1e-4 of their size or less, where
+     * sum-of-squares loses most of its digits. */
+    double sum = 0.0, sum2 = 0.0;
+    for (int k = first; k < first + n; k++)
+        sum += log->strides[k].duration;
+    double mean = sum / n;
+    for (int k = first; k < first + n; k++) {
+        double d = log->strides[k].duration - mean;
+        sum2 += d * d;
+    }
+    return sqrt(sum2 / (n - 1));
+}

@@ -87,6 +87,11 @@ int stride_aerial_phases(const stride_record *r, double *gathered, double *secon
 /* Number of clean strides among the closed ones. */
 int stride_log_clean_count(const stride_log *log);
 
+/* Sample standard deviation (s) of the durations of strides first ..
+ * first + n - 1; NAN for fewer than two. The spread that tells a gallop
+ * settled on one stride from one that alternates. */
+double stride_duration_sd(const stride_log *log, int first, int n);
+
 #ifdef __cplusplus
 }
 #endif

@@ -275,14 +275,13 @@ static int measure(const sweep_args *a, const char *gait, sweep_row *row, char *
         row->clean = rep.clean_cycles;
         row->stable = rep.stable && rep.clean_cycles == n;
     }
-    double time = 0, length = 0, sq = 0, k_sum = 0, k_sq = 0, legs = 0, fsum = 0, kv = 0;
+    double time = 0, length = 0, k_sum = 0, k_sq = 0, legs = 0, fsum = 0, kv = 0;
     int k_n = 0, kv_n = 0, n_clean = 0;
     row->max_peak_fz = row->max_friction = 0;
     for (int k = first; k < first + n; k++) {
         const stride_record *r = &rec.log->strides[k];
         time += r->duration;
         length += r->length;
-        sq += r->duration * r->duration;
         double tc = 0;
         for (int i = 0; i < LIMB_COUNT; i++) {
             tc += r->contact_time[i] / LIMB_COUNT;
@@ -331,8 +330,7 @@ static int measure(const sweep_args *a, const char *gait, sweep_row *row, char *
     }
     row->mean_speed = length / time;
     row->frequency = n / time;
-    double md = time / n;
-    row->duration_sd = sqrt(fmax(0, (sq - n * md * md) / (n - 1)));
+    row->duration_sd = stride_duration_sd(rec.log, first, n);
     row->stride_length = length / n;
     row->leg_length = l0;
     row->relative_stride = row->stride_length / l0;
