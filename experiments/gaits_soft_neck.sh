@@ -50,7 +50,7 @@ refine=${REFINE-7.8}
 refine_eval_time=${REFINE_EVAL_TIME:-60}
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
-mkdir -p "$dir"
+mkdir -p "$dir" "$dir/period-2"
 
 # value KEY FILE: the number after "KEY =" in a gait file
 value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3; exit }' "$2"; }
