@@ -211,7 +211,7 @@ add_job "fig6 animation" "$OUT/fig6_animation.gif" "figures/fig6_animation.gp $G
 add_job "fig7" "$OUT/fig7_disturbance.png" "figures/fig7_disturbance.gp $GP_COMMON figures/ref/fig7_disturbance.csv $DATA/disturb/$DISTURB_GAIT/disturb_summary.csv" "$(gp_cmd figures/fig7_disturbance.gp $OUT/fig7_disturbance.pdf)"
 add_job "fig8" "$OUT/fig8_stride.png" "figures/fig8_stride.gp $GP_COMMON figures/ref/fig8a_heglund.csv figures/ref/fig8a_wickler.csv figures/ref/fig8b_alexander.csv figures/ref/paper_model.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig8_stride.gp $OUT/fig8_stride.pdf)"
 add_job "fig9" "$OUT/fig9_cost.png" "figures/fig9_cost.gp $GP_COMMON figures/ref/fig9_horse_cost.csv figures/ref/table1_co.csv figures/ref/table2_co.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig9_cost.gp $OUT/fig9_cost.pdf)"
-add_job "fig aerial" "$OUT/fig_aerial.png" "figures/fig_aerial.gp $GP_COMMON $TABLES/table_gaits.csv" "$(gp_cmd figures/fig_aerial.gp $OUT/fig_aerial.pdf)"
+add_job "fig aerial" "$OUT/fig_aerial.png" "figures/fig_aerial.gp $GP_COMMON $TABLES/table_gaits.csv experiments/gaits/fastest/summary.csv" "$(gp_cmd figures/fig_aerial.gp $OUT/fig_aerial.pdf)"
 add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv" "$(gp_cmd figures/fig_robustness.gp $OUT/fig_robustness.pdf)"
 # The continuation branch is committed data (make continuation, about an hour): the
 # figure only plots it.
