@@ -15,6 +15,8 @@ void control_default_params(horse_control_params *p)
     /* Eq. 2 gains and clip: prototype values that galloped (feasibility study). */
     p->gv_hind = 79.4;
     p->gv_fore = 600.0;
+    p->retract_v_offset_hind = 0.0; /* the paper: one target, retraction to lift-off */
+    p->retract_v_offset_fore = 0.0;
     p->hip_torque_limit = 451.0;
     p->swing_kp = 1612.0;
     p->swing_kd = 69.6;
@@ -257,10 +259,12 @@ void control_commands(const horse_control_params *p, const horse_gait *g,
         double l = in->leg_length[i], ld = in->leg_rate[i];
         double torque, force;
         switch (s->phase[i]) {
-        case PHASE_RETRACT:
-            torque = control_foot_velocity_torque(gv, v_target, l, qd, p->hip_torque_limit);
+        case PHASE_RETRACT: {
+            double offset = fore ? p->retract_v_offset_fore : p->retract_v_offset_hind;
+            torque = control_foot_velocity_torque(gv, v_target + offset, l, qd, p->hip_torque_limit);
             force = p->land_kp * (p->leg_long_length - l) - p->land_kd * ld;
             break;
+        }
         case PHASE_HOLD:
             torque = clip(-p->swing_kp * (q - p->retract_stop_angle) - p->swing_kd * qd,
                           p->hip_torque_limit);

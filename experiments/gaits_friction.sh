@@ -5,15 +5,21 @@
 # has it (sections 2.2.2 and 4.4). Writes experiments/gaits/friction/gallop-U.ini.
 #
 # Every speed starts from the soft-neck table's gait at that speed
-# (experiments/gaits/soft-neck/gallop-U.ini), sets ground.mu with --set, and
-# searches the six per-speed unknowns in a box around that gait's values (angles
-# +-0.15 rad, target velocities +-0.5 m/s) with a fitness that also rewards a
-# small foot speed along the ground at touchdown (--touchdown 20) and a steady
-# stride (--steady 20). DEPARTURES adds genes of fixed parameters; its default is
-# the stance foot-velocity gain of the hind limbs (eq. 2, G_v hind, the paper's
-# 79.4 N s) in [79.4, 400]: probes on the 6.8 m/s gait found that a larger lead
-# of hind1 falls unless G_v hind grows with it. A departure a gait takes is
-# recorded in its file (the genes it found).
+# (experiments/gaits/soft-neck/gallop-U.ini), or from its seed
+# (experiments/gaits/friction/seeds/gallop-U.ini: a gait moved by hand to the best
+# point of a probe grid of horse touchdown runs) where there is one, sets
+# ground.mu with --set, and searches the six per-speed unknowns in a box around
+# that gait's values (angles +-0.15 rad and target velocities +-0.5 m/s around a
+# soft-neck gait, +-0.08 and +-0.3 around a seed) with a fitness that also rewards
+# feet that land slowly along the ground and do not slide (--touchdown 60) and a
+# steady stride (--steady 20). DEPARTURES adds genes of parameters the paper fixes;
+# its default: the hind limbs' eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 600],
+# the fore1 -> hind1 clock (the paper's 0.41 s) in [0.33, 0.41] s, and the
+# retraction targets' offsets above V_target, hind in [0, 1.5] and fore in [0, 2.5]
+# m/s (0 in the paper). Probes on the 6.8 m/s gait found that more hind1 lead
+# falls unless G_v hind grows with it, and that a fore foot held at
+# V_target_fore < U lands moving forward. A departure a gait takes is recorded in
+# its file (the genes it found).
 #
 # A speed is done when its gait passes experiments/gaits.sh's test (horse check
 # after 5 s and after 40 s, within 2 % of its speed) AND, in a 25 s horse
@@ -26,8 +32,8 @@
 # it. Settings from the environment (defaults in brackets):
 #   HORSE [build/horse], SEED [1], THREADS [all cores], POPULATION [16],
 #   GENERATIONS [8], EXTEND [8], MAX_GENERATIONS [48], EVAL_TIME [20], MU [0.8],
-#   TOUCHDOWN [20], TD_MAX [1.0], SLIP_MAX [0.01],
-#   DEPARTURES ["controller.gv_hind=79.4:400"; space-separated KEY=MIN:MAX],
+#   TOUCHDOWN [60], TD_MAX [1.0], SLIP_MAX [0.01],
+#   DEPARTURES [the four above; space-separated KEY=MIN:MAX],
 #   SPEEDS [the paper's nine: 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.8].
 set -euo pipefail
 
@@ -49,10 +55,10 @@ mu=${MU:-0.8}
 td_max=${TD_MAX:-1.0}
 slip_max=${SLIP_MAX:-0.01}
 # shellcheck disable=SC2206 # KEY=MIN:MAX words
-departures=(${DEPARTURES-controller.gv_hind=79.4:400})
+departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind=0:1.5 controller.retract_v_offset_fore=0:2.5})
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
-extra_args=(--touchdown "${TOUCHDOWN:-20}")
+extra_args=(--touchdown "${TOUCHDOWN:-60}")
 for d in "${departures[@]}"; do
     extra_args+=(--gene "$d")
 done
@@ -87,12 +93,19 @@ status=0
 for u in "${speeds[@]}"; do
     out=$dir/gallop-$u.ini
     base=$from/gallop-$u.ini
+    half=(0.15 0.5)
+    # A seed (a gait moved by hand to the best point of a probe grid) replaces
+    # the soft-neck start, with a smaller box around it.
+    if [ -f "$dir/seeds/gallop-$u.ini" ]; then
+        base=$dir/seeds/gallop-$u.ini
+        half=(0.08 0.3)
+    fi
     if [ -f "$out" ] && [ ! -f "$out.ckpt" ] && passes_friction "$out"; then
         echo "== $u m/s: $out passes; skipped"
         continue
     fi
     set_args=(--set "ground.mu=$mu")
-    mapfile -t box_genes < <(genes "$base" 0.15 0.5)
+    mapfile -t box_genes < <(genes "$base" "${half[@]}")
     search_until_passes "$u" "$base" "$out" "$eval_time" 20 || status=1
 done
 exit $status

@@ -40,6 +40,7 @@
 #define SPEED_PENALTY 10.0       /* w = 1 / (1 + this * (error - tolerance)) */
 #define EVAL_OUTPUT_INTERVAL 0.004 /* s, sample spacing while scoring */
 #define TOUCHDOWN_SCALE 1.0      /* m/s, foot speed along the ground that halves the touchdown bonus */
+#define SLIP_SCALE 0.01          /* m, slip in one stance that halves it (on a ground with friction) */
 #define FITNESS_INVALID (-1000.0)  /* a candidate the model refuses (config check) */
 
 /* GA operators. */
@@ -119,10 +120,11 @@ void usage_search(FILE *f)
             "     the strides that start in the second half of the run (0 if it has\n"
             "     fewer than 4): a gallop whose strides alternate long and short, as\n"
             "     around an unstable cycle (docs/orbit.md), scores less than a steady one\n"
-            "  G  c / (1 + u / 1 m/s), u the largest over the limbs of the mean foot\n"
-            "     speed along the ground at the touchdowns after 2 s (0 if a limb has\n"
-            "     none), c the clean share of the strides after 2 s: the paper's feet\n"
-            "     meet the ground at its speed, in a clean gallop\n"
+            "  G  c / (1 + u / 1 m/s + s / 1 cm), u the largest over the limbs of the\n"
+            "     mean foot speed along the ground at the touchdowns after 2 s (0 if a\n"
+            "     limb has none), s the largest slip of a stance after 2 s (0 on the\n"
+            "     no-slip ground), c the clean share of the strides after 2 s: the\n"
+            "     paper's feet meet the ground at its speed, in a clean gallop\n"
             "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
             "     whole run if it ended before 2.5 s)\n"
             "A clean stride is worth 1, a run without a fall 1 and a 20 ms margin 1 (it\n"
@@ -238,6 +240,7 @@ typedef struct eval_result {
     double speed;               /* m/s, the v of the fitness */
     double touch;               /* the touchdown term G (not checkpointed: recomputed for the summary) */
     double touch_speed;         /* m/s, the u of G */
+    double touch_slip;          /* m, the s of G */
 } eval_result;
 
 typedef struct search {
@@ -311,6 +314,7 @@ typedef struct eval_ctx {
     int td_pending[LIMB_COUNT];
     double td_sum[LIMB_COUNT];  /* m/s, sum of |td_vx| */
     int td_n[LIMB_COUNT];
+    double slip_max;            /* m, the largest slip of a stance from TRANSIENT on */
 } eval_ctx;
 
 static int eval_sample(const horse_sample *smp, void *user)
@@ -325,6 +329,9 @@ static int eval_sample(const horse_sample *smp, void *user)
             x->td_sum[i] += fabs(smp->td_vx[i]);
             x->td_n[i]++;
         }
+    if (smp->t >= TRANSIENT)
+        for (int i = 0; i < LIMB_COUNT; i++)
+            x->slip_max = fmax(x->slip_max, smp->slip[i]);
     if (!x->have2 && smp->t >= TRANSIENT) {
         x->have2 = 1;
         x->t2 = smp->t;
@@ -343,10 +350,9 @@ static void eval_event(int kind, int limb, double t, void *user)
         x->td_pending[limb] = 1;
 }
 
-/* The touchdown term G of the fitness before its clean share: 1 / (1 + u / 1 m/s),
- * u the largest over the limbs of the mean foot speed along the ground at
- * touchdown (the paper's feet land at zero relative velocity); 0 if a limb has
- * no scored touchdown. */
+/* u of the touchdown term: the largest over the limbs of the mean foot speed
+ * along the ground at touchdown (the paper's feet land at zero relative
+ * velocity); infinite if a limb has no scored touchdown. */
 static double touchdown_worst(const eval_ctx *x)
 {
     double worst = 0.0;
@@ -360,7 +366,8 @@ static double touchdown_worst(const eval_ctx *x)
 
 static double touchdown_bonus(const eval_ctx *x)
 {
-    return 1.0 / (1.0 + touchdown_worst(x) / TOUCHDOWN_SCALE);
+    /* s: a foot that lands slowly but slides has not met the ground at its speed. */
+    return 1.0 / (1.0 + touchdown_worst(x) / TOUCHDOWN_SCALE + x->slip_max / SLIP_SCALE);
 }
 
 static double body_weight(horse_sim *sim, const horse_config *c)
@@ -455,6 +462,7 @@ static int evaluate(const search *s, const double *x, eval_result *out)
     out->fitness = f;
     out->touch = touch;
     out->touch_speed = touchdown_worst(&ctx);
+    out->touch_slip = ctx.slip_max;
     out->clean = clean;
     out->margin = margin;
     out->t_end = r.t_end;
@@ -1377,8 +1385,10 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
         int rc = evaluate(s, x, &again);
         touch = rc == 0 ? again.touch : 0.0;
         text_add(t, "  the sum includes touchdown %g x G, G = %.4f (worst limb's mean foot\n"
-                    "  speed along the ground at touchdown %.3f m/s, after %g s)\n",
-                 s->touchdown, touch, rc == 0 ? again.touch_speed : NAN, TRANSIENT);
+                    "  speed along the ground at touchdown %.3f m/s, largest slip of a\n"
+                    "  stance %.1f mm, after %g s)\n",
+                 s->touchdown, touch, rc == 0 ? again.touch_speed : NAN,
+                 rc == 0 ? 1e3 * again.touch_slip : NAN, TRANSIENT);
     }
     if (s->steady > 0) {
         /* D from the fitness itself: the checkpoint keeps no D. */

@@ -57,6 +57,8 @@ static const horse_param table[] = {
     POS("controller", "leg_rest_length", control.leg_rest_length, 3, "m", "stance leg spring rest length"),
     DBL("controller", "gv_hind", control.gv_hind, 0, 1e5, "N s", "eq. 2 foot-velocity gain G_v, hind limbs"),
     DBL("controller", "gv_fore", control.gv_fore, 0, 1e5, "N s", "eq. 2 foot-velocity gain G_v, fore limbs"),
+    DBL("controller", "retract_v_offset_hind", control.retract_v_offset_hind, -20, 20, "m/s", "added to V_target while a hind limb retracts in the air (0: the paper)"),
+    DBL("controller", "retract_v_offset_fore", control.retract_v_offset_fore, -20, 20, "m/s", "added to V_target while a fore limb retracts in the air (0: the paper)"),
     POS("controller", "hip_torque_limit", control.hip_torque_limit, 1e6, "N m", "every hip/shoulder torque is clipped to +-this"),
     DBL("controller", "swing_kp", control.swing_kp, 0, 1e6, "N m/rad", "aerial hip/shoulder PD, stiffness"),
     DBL("controller", "swing_kd", control.swing_kd, 0, 1e5, "N m s/rad", "aerial hip/shoulder PD, damping"),
