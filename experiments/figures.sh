@@ -20,8 +20,9 @@
 # - A missing gait file, a failing job or a missing tool stops it with a message and a
 #   non-zero exit status (the log of the failed job is shown).
 # - --data-only: only the experiments' data the tables and tests/test_bands.sh read (cut,
-#   phases and sweep of every gait; disturb of DISTURB_GAIT if its file exists); no
-#   sequence, tables or figures, and FIG_GAIT need not exist.
+#   phases, sweep and touchdown of every gait, of the friction table's too; disturb of
+#   DISTURB_GAIT if its file exists); no sequence, tables or figures, and FIG_GAIT need
+#   not exist.
 #
 # Environment: HORSE (default build/horse), JOBS (default nproc), SPEEDS (default: those
 # of the paper's nine speeds whose gait is in GAIT_DIR; the missing ones are named),
@@ -29,7 +30,8 @@
 # the paper's speed, or the fastest gait below it when 6.8 m/s has none
 # (experiments/figure_gaits.sh), GAIT_DIR (where the gallop-U.ini files are, default
 # experiments/gaits/soft-neck), OUT (default figures/out), BRANCH (the continuation branch that
-# fig_continuation plots, default experiments/continuation/gallop-branch.csv).
+# fig_continuation plots, default experiments/continuation/gallop-branch.csv),
+# FRICTION_DIR (the friction table, default experiments/gaits/friction).
 set -uo pipefail
 
 cd "$(dirname "$0")/.." || exit 1
@@ -49,7 +51,7 @@ DATA_ONLY=0
 export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-0}
 
 usage() {
-    sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -167,15 +169,35 @@ for g in "${GAITS[@]}"; do
     add_job "sweep $s" "$DATA/sweep/$s.csv" "$g $HORSE" \
         "$HORSE sweep $g --out $DATA/sweep/$s.csv"
 done
-# How the feet meet the ground (fig_touchdown, table_touchdown): every gait, 25 s each;
-# and one stride of FIG_GAIT's ground forces at 10 kHz, which resolves the impact at
+# How the feet meet the ground (fig_touchdown, table_touchdown; tests/test_bands.sh's
+# touchdown bands read the table, so it is made with --data-only too): every gait, 25 s
+# each; and one stride of FIG_GAIT's ground forces at 10 kHz, which resolves the impact at
 # touchdown (experiments/one_stride.awk cuts it out of a 6.5 s run).
+add_job "touchdown" "$TABLES/table_touchdown.tex" "${GAITS[*]} $HORSE" \
+    "$HORSE touchdown ${GAITS[*]} --csv $TABLES/table_touchdown.csv --tex $TABLES/table_touchdown.tex"
 if [ $DATA_ONLY = 0 ]; then
-    add_job "touchdown" "$TABLES/table_touchdown.tex" "${GAITS[*]} $HORSE" \
-        "$HORSE touchdown ${GAITS[*]} --csv $TABLES/table_touchdown.csv --tex $TABLES/table_touchdown.tex"
     add_job "touchdown stride $FIG_GAIT" "$DATA/touchdown/stride.csv" \
         "$GAIT_DIR/$FIG_GAIT.ini $HORSE experiments/one_stride.awk" \
         "$HORSE simulate $GAIT_DIR/$FIG_GAIT.ini --time 6.5 --rate 10000 --quiet --out $DATA/touchdown/run.csv && awk -F, -v after=5 -f experiments/one_stride.awk $DATA/touchdown/run.csv > $DATA/touchdown/stride.csv.tmp && mv $DATA/touchdown/stride.csv.tmp $DATA/touchdown/stride.csv && rm -f $DATA/touchdown/run.csv"
+fi
+# The friction table (FRICTION_DIR, default experiments/gaits/friction: ground.mu 0.8,
+# searched for feet that meet the ground at its speed; experiments/gaits_friction.sh):
+# how its feet land (table_touchdown_friction, fig_touchdown) and its retraction onsets
+# (tests/test_bands.sh). Skipped while the directory holds no gait.
+FRICTION_DIR=${FRICTION_DIR:-experiments/gaits/friction}
+FRICTION_GAITS=()
+for u in $PAPER_SPEEDS; do
+    [ -f "$FRICTION_DIR/gallop-$u.ini" ] && FRICTION_GAITS+=("$FRICTION_DIR/gallop-$u.ini")
+done
+if [ ${#FRICTION_GAITS[@]} -gt 0 ]; then
+    mkdir -p "$DATA/friction/phases" || die "cannot create $DATA/friction"
+    add_job "touchdown friction" "$TABLES/table_touchdown_friction.tex" "${FRICTION_GAITS[*]} $HORSE" \
+        "$HORSE touchdown ${FRICTION_GAITS[*]} --csv $TABLES/table_touchdown_friction.csv --tex $TABLES/table_touchdown_friction.tex"
+    for g in "${FRICTION_GAITS[@]}"; do
+        s=$(stem "$g")
+        add_job "phases friction $s" "$DATA/friction/phases/$s/phases_cycles.csv" "$g $HORSE" \
+            "$HORSE phases $g --out $DATA/friction/phases/$s"
+    done
 fi
 [ $DATA_ONLY = 1 ] ||
 add_job "sequence $FIG_GAIT" "$DATA/sequence/$FIG_GAIT/animation_segments.csv" \
@@ -222,7 +244,9 @@ add_job "fig7" "$OUT/fig7_disturbance.png" "figures/fig7_disturbance.gp $GP_COMM
 add_job "fig8" "$OUT/fig8_stride.png" "figures/fig8_stride.gp $GP_COMMON figures/ref/fig8a_heglund.csv figures/ref/fig8a_wickler.csv figures/ref/fig8b_alexander.csv figures/ref/paper_model.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig8_stride.gp $OUT/fig8_stride.pdf)"
 add_job "fig9" "$OUT/fig9_cost.png" "figures/fig9_cost.gp $GP_COMMON figures/ref/fig9_horse_cost.csv figures/ref/table1_co.csv figures/ref/table2_co.csv $TABLES/table_gaits.csv" "$(gp_cmd figures/fig9_cost.gp $OUT/fig9_cost.pdf)"
 add_job "fig aerial" "$OUT/fig_aerial.png" "figures/fig_aerial.gp $GP_COMMON $TABLES/table_gaits.csv experiments/gaits/fastest/summary.csv" "$(gp_cmd figures/fig_aerial.gp $OUT/fig_aerial.pdf)"
-add_job "fig touchdown" "$OUT/fig_touchdown.png" "figures/fig_touchdown.gp $GP_COMMON figures/ref/touchdown_horses.csv $TABLES/table_touchdown.csv $DATA/touchdown/stride.csv" "$(gp_cmd figures/fig_touchdown.gp $OUT/fig_touchdown.pdf)"
+fig_td_inputs="figures/fig_touchdown.gp $GP_COMMON figures/ref/touchdown_horses.csv $TABLES/table_touchdown.csv $DATA/touchdown/stride.csv"
+[ ${#FRICTION_GAITS[@]} -eq 0 ] || fig_td_inputs+=" $TABLES/table_touchdown_friction.csv"
+add_job "fig touchdown" "$OUT/fig_touchdown.png" "$fig_td_inputs" "$(gp_cmd figures/fig_touchdown.gp $OUT/fig_touchdown.pdf)"
 add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv" "$(gp_cmd figures/fig_robustness.gp $OUT/fig_robustness.pdf)"
 # The continuation branch is committed data (make continuation, about an hour): the
 # figure only plots it.

@@ -331,7 +331,7 @@ static int eval_sample(const horse_sample *smp, void *user)
         }
     if (smp->t >= TRANSIENT)
         for (int i = 0; i < LIMB_COUNT; i++)
-            x->slip_max = fmax(x->slip_max, smp->slip[i]);
+            x->slip_max = fmax(x->slip_max, fabs(smp->slip[i])); /* signed: + forward */
     if (!x->have2 && smp->t >= TRANSIENT) {
         x->have2 = 1;
         x->t2 = smp->t;

@@ -9,6 +9,8 @@
 #       in body weights.
 # Published horse values (ref/touchdown_horses.csv) where they apply: hoof velocity at
 # impact in (a) and (b), peak vertical force in (c).
+# Open circles in (a) and (b): the friction table (ground.mu 0.8, tables/
+# table_touchdown_friction.csv) when make figures has it.
 # Data: tables/table_touchdown.csv (horse touchdown --csv) and data/touchdown/stride.csv.
 figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
@@ -16,6 +18,13 @@ name = 'fig_touchdown'
 td = tables.'/table_touchdown.csv'
 stride = data.'/touchdown/stride.csv'
 horses = ref.'/touchdown_horses.csv'
+tdf = tables.'/table_touchdown_friction.csv'
+have_friction = system("test -f '".tdf."' && echo 1 || echo 0") + 0
+# Appended to the plots of (a) and (b) as a macro: the friction table, if there is one.
+friction_vx = !have_friction ? '' : \
+    ", for [i = 1:4] tdf using (at_speed(i)):'td_vx_m_s_mean' with points lc rgb limb_color(i) pt 6 ps 1.1 notitle, NaN with points lc rgb '#000000' pt 6 ps 1.1 title 'friction table ({/Symbol m} 0.8), mean'"
+friction_vz = !have_friction ? '' : \
+    ", for [i = 1:4] tdf using (at_speed(i)):'td_vz_m_s_mean' with points lc rgb limb_color(i) pt 6 ps 1.1 notitle, NaN with points lc rgb '#000000' pt 6 ps 1.1 title 'friction table ({/Symbol m} 0.8), mean'"
 
 # Body weight of the model (the same for every gait).
 eval cell_cmd(td, 0, 'body_weight_n'); bw = VALUE
@@ -42,7 +51,7 @@ do for [fmt in 'pdf png'] {
          for [i = 1:4] td using (at_speed(i)):'td_vx_m_s_mean':'td_vx_m_s_min':'td_vx_m_s_max' \
              with yerrorbars lc rgb limb_color(i) pt 7 ps 0.7 notitle, \
          horses using (ref_is('hoof_vx') ? column('speed_m_s') : NaN):'value':'sd' with yerrorbars \
-             lt 7 pt 6 ps 1.2 title 'horses, treadmill, rel. to belt (Reiser et al.)'
+             lt 7 pt 4 ps 1.2 title 'horses, treadmill, rel. to belt (Reiser et al.)' @friction_vx
 
     unset label 3
     set title '(b) touchdown: foot velocity normal to it'
@@ -53,7 +62,7 @@ do for [fmt in 'pdf png'] {
          for [i = 1:4] td using (at_speed(i)):'td_vz_m_s_mean':'td_vz_m_s_min':'td_vz_m_s_max' \
              with yerrorbars lc rgb limb_color(i) pt 7 ps 0.7 notitle, \
          horses using (ref_is('hoof_vz') ? column('speed_m_s') : NaN):'value':'sd' with yerrorbars \
-             lt 7 pt 6 ps 1.2 title 'horses, treadmill (Reiser et al.)'
+             lt 7 pt 4 ps 1.2 title 'horses, treadmill (Reiser et al.)' @friction_vz
 
     set title sprintf('(c) one stride of %s: vertical ground force', gait)
     set xlabel 'time from the hind1 touchdown (ms)'

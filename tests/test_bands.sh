@@ -60,6 +60,21 @@
 #               C_o +- s.e.m. at the measured speeds around u (Kram & Taylor 1990, the
 #               paper's Table 2: 5.0 0.174+-0.015, 6.0 0.179+-0.007, 7.0 0.184+-0.008
 #               J/N). The same band as horse table's fit_in_band.
+# How the feet meet the ground (horse touchdown, 25 s runs, the stances after 5 s):
+#   touchdown   each limb's mean foot speed along the ground at touchdown at most
+#               1.0 m/s, on the gait table: the paper's feet meet the ground at "zero
+#               relative velocity" (sections 2.2.2 and 4.4). Width: ours.
+#   friction    the largest |Fx| / Fz of a stance (while Fz > 10 % of body weight) at
+#               most 1.0 on the gait table's no-slip ground: a hoof gets about 1 or
+#               less (paper/sources.md; no measured hoof-on-turf value was found).
+# The friction table (FRICTION_DIR, default experiments/gaits/friction: ground.mu 0.8,
+# searched for slow feet; experiments/gaits_friction.sh), when it holds gaits:
+#   friction_table  a gait at each of the paper's nine speeds.
+#   f_touchdown the touchdown band on the friction table, and no stance slips 1 cm or
+#               more (each stance's slip, the foot's anchor's travel).
+#   f_friction  its largest |Fx| / Fz at most ground.mu + 0.01 (the Coulomb limit
+#               holds through the gallop; 0.01 for the 10 % threshold's sampling).
+#   f_onset_L   its kinematic retraction onsets, as onset_L.
 set -u
 
 # Bands whose failure is a known difference of this reproduction, with its likely
@@ -69,6 +84,9 @@ declare -A KNOWN=(
     [onset_hind2]="hind2 starts retracting when hind1 passes the perpendicular to the rump (the paper's trigger), which comes at 37-50 % of the time between the hind footfalls, not the horse's 60 %: our hind1 reaches the perpendicular early in its stance"
     [onset_fore1]="fore1 starts 37 ms after hind1 (the paper's delay) and hind1 starts only a few ms before it lands, so fore1 starts soon after hind1's footfall, 24-43 % into the hind1-fore1 interval; the paper's own delays give the same unless hind1 retracts more than 60 ms before it lands"
     [onset_fore2]="fore2 starts retracting when fore1 passes the perpendicular to the body (the paper's trigger); as a fraction of the time between the fore footfalls that is 67-71 % up to 6.4 m/s, inside the band, and 45-46 % at 6.8-7.8 m/s, below it, where the fore2 aerial targets of the widened range (1.04-1.10 rad) put the fore2 foot further forward so that it lands later"
+    [touchdown]="on the no-slip ground of the gait table the feet do not meet it at its speed: from 6.0 m/s hind1 lands moving forward at 3-5 m/s, and fore1 at 1.6-2.8 m/s at every speed (table_touchdown): hind1 starts retracting a few ms before it lands, and eq. 2 holds a fore foot at V_target_fore < U, so that it lands moving forward at about U - V_target_fore cos(angle)"
+    [friction]="the no-slip ground supplies whatever horizontal force the legs ask for, up to 2-6 times the vertical force, at the impact of touchdown and at lift-off"
+    [friction_table]="the friction table is not complete: its searches (experiments/gaits_friction.sh, about 1-2 minutes a generation on one core) have found gaits at the speeds it lists only"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at every speed but 7.8 m/s: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
@@ -182,6 +200,22 @@ f_hi=$(awk 'BEGIN { printf "%.4f", 1.05 / 0.447 }')
 freqs=()
 limbs=(hind1 hind2 fore1 fore2)
 horse_onset=(80 60 70 70)
+# onset_bands ONSETS.csv PREFIX WHO: the onset_L checks of one horse phases run.
+onset_bands() {
+    local onsets=$1 prefix=$2 who=$3 i L kin ctl h st
+    for i in 0 1 2 3; do
+        L=${limbs[i]}
+        if [ ! -f "$onsets" ]; then
+            record "${prefix}onset_$L" FAIL "$who: $onsets is missing (horse phases did not finish)" 0
+            continue
+        fi
+        kin=$(num "$(csv "$onsets" kinematic_onset_mean_pct limb "$L")")
+        ctl=$(num "$(csv "$onsets" onset_mean_pct limb "$L")")
+        h=${horse_onset[i]}
+        if is "$kin >= $h - 15 && $kin <= $h + 15"; then st=PASS; else st=FAIL; fi
+        record "${prefix}onset_$L" $st "$who: $L kinematic onset $(fmt %.0f "$kin") % (controller $(fmt %.0f "$ctl") %), horse $h %, band +-15 points"
+    done
+}
 for u in "${present[@]}"; do
     s=gallop-$u
     sweep=$data/sweep/$s.csv
@@ -232,19 +266,7 @@ for u in "${present[@]}"; do
         record co_fit $st "$u m/s: C_o fit $(fmt %.3f "$co") J/N at u = $(fmt %.2f "$um") m/s, Table 2 band [$lo, $hi] J/N"
     fi
 
-    onsets=$data/phases/$s/onsets.csv
-    for i in 0 1 2 3; do
-        L=${limbs[i]}
-        if [ ! -f "$onsets" ]; then
-            record "onset_$L" FAIL "$u m/s: $onsets is missing (horse phases did not finish)" 0
-            continue
-        fi
-        kin=$(num "$(csv "$onsets" kinematic_onset_mean_pct limb "$L")")
-        ctl=$(num "$(csv "$onsets" onset_mean_pct limb "$L")")
-        h=${horse_onset[i]}
-        if is "$kin >= $h - 15 && $kin <= $h + 15"; then st=PASS; else st=FAIL; fi
-        record "onset_$L" $st "$u m/s: $L kinematic onset $(fmt %.0f "$kin") % (controller $(fmt %.0f "$ctl") %), horse $h %, band +-15 points"
-    done
+    onset_bands "$data/phases/$s/onsets.csv" "" "$u m/s"
 
     case "$u" in
     5.2|6.8|7.4)
@@ -291,6 +313,54 @@ if [ -f "$gait_dir/$DISTURB_GAIT.ini" ]; then
         if is "$fell == 0 && $rec == 1 && $cyc >= 0 && $cyc <= 10"; then st=PASS; else st=FAIL; fi
         record disturb $st "$du m/s$dnote: fell $fell, new stable limit cycle from cycle $cyc after the cut (-1: none within 30), band <= 10 cycles; by the trend test alone: cycle $cycp"
     fi
+fi
+
+# ------------------------------------------------------------ the feet and the ground
+# touchdown_bands TABLE.csv PREFIX WHO MU: the touchdown (and, with MU, slip) and
+# friction checks of one horse touchdown table; MU empty for the no-slip ground.
+touchdown_bands() {
+    local file=$1 prefix=$2 who=$3 mu=$4 u L v sl fr st bad
+    if [ ! -f "$file" ]; then
+        record "${prefix}touchdown" FAIL "$who: $file is missing (horse touchdown did not finish)" 0
+        record "${prefix}friction" FAIL "$who: $file is missing (horse touchdown did not finish)" 0
+        return
+    fi
+    while IFS=, read -r u L v sl fr; do
+        v=$(num "$v"); sl=$(num "$sl"); fr=$(num "$fr")
+        bad=$(awk -v v="$v" -v s="$sl" -v m="$mu" 'BEGIN { if (v == "nan") { print 1; exit }
+            if (v < 0) v = -v; print (v > 1.0 || (m != "" && (s == "nan" || s >= 0.01))) ? 1 : 0 }')
+        if [ "$bad" = 0 ]; then st=PASS; else st=FAIL; fi
+        if [ -n "$mu" ]; then
+            record "${prefix}touchdown" $st "$who $u m/s: $L lands at $(fmt %.2f "$v") m/s along the ground (mean), slips at most $(fmt %.1f "$(awk -v s="$sl" 'BEGIN { print (s == "nan") ? "nan" : 1000 * s }')") mm a stance; band |v| <= 1.0 m/s, slip < 10 mm"
+            if is "$fr <= $mu + 0.01"; then st=PASS; else st=FAIL; fi
+            record "${prefix}friction" $st "$who $u m/s: $L friction demand $(fmt %.2f "$fr") (largest |Fx|/Fz), band <= mu + 0.01 = $(awk -v m="$mu" 'BEGIN { print m + 0.01 }')"
+        else
+            record "${prefix}touchdown" $st "$who $u m/s: $L lands at $(fmt %.2f "$v") m/s along the ground (mean); band |v| <= 1.0 m/s"
+            if is "$fr <= 1.0"; then st=PASS; else st=FAIL; fi
+            record "${prefix}friction" $st "$who $u m/s: $L friction demand $(fmt %.2f "$fr") (largest |Fx|/Fz), band <= 1.0"
+        fi
+    done < <(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { print $c["speed_m_s"] "," $c["limb"] "," $c["td_vx_m_s_mean"] "," $c["slip_m_max"] "," $c["friction_max"] }' "$file")
+}
+touchdown_bands "$out/tables/table_touchdown.csv" "" "gait table" ""
+
+friction_dir=${FRICTION_DIR:-experiments/gaits/friction}
+f_present=()
+f_missing=()
+for u in $PAPER_SPEEDS; do
+    if [ -f "$friction_dir/gallop-$u.ini" ]; then f_present+=("$u"); else f_missing+=("$u"); fi
+done
+if [ ${#f_present[@]} -gt 0 ]; then
+    if [ ${#f_missing[@]} -eq 0 ]; then
+        record friction_table PASS "a friction gait at each of the paper's nine speeds"
+    else
+        record friction_table FAIL "friction gaits at ${f_present[*]} m/s; none yet at ${f_missing[*]} m/s"
+    fi
+    f_mu=$(awk '$1 == "mu" && $2 == "=" { print $3; exit }' "$friction_dir/gallop-${f_present[0]}.ini")
+    touchdown_bands "$out/tables/table_touchdown_friction.csv" f_ "friction table" "${f_mu:-0}"
+    for u in "${f_present[@]}"; do
+        onset_bands "$data/friction/phases/gallop-$u/onsets.csv" f_ "friction table $u m/s"
+    done
 fi
 
 # ------------------------------------------------------------ report
