@@ -43,7 +43,11 @@ horse_warnings(horse_control)
 # without NDEBUG and StateImpl's layout depends on it, so every file here is
 # compiled with -UNDEBUG (after the build type's -DNDEBUG): a mismatch corrupts
 # the State objects the library hands out. Keep Simbody out of every other target.
-add_library(horse_model STATIC model/horse_sim.cpp model/config.c model/config_params.c)
+# model/plant.c and model/plant_ground.c (model/plant.h): the engine-neutral
+# plant (ground, stops, hold servos, fall test, energy book) that horse_sim.cpp
+# and the MuJoCo peer both apply.
+add_library(horse_model STATIC model/horse_sim.cpp model/plant.c model/plant_ground.c
+    model/config.c model/config_params.c)
 target_compile_options(horse_model PRIVATE -UNDEBUG)
 target_include_directories(horse_model PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/model ${CMAKE_CURRENT_SOURCE_DIR}/control)
@@ -142,6 +146,8 @@ endif()
 horse_c_test(test_gait_file tests/test_gait_file.c "unit;experiments;quick" 60 horse_experiments)
 horse_c_test(test_stability tests/test_stability.c "unit;experiments;quick" 60 horse_experiments)
 horse_c_test(test_touchdown tests/test_touchdown.c "unit;experiments;quick" 60 horse_experiments)
+# The engine-neutral plant (model/plant.h) on hand-made states: no engine runs.
+horse_c_test(test_plant tests/test_plant.c "unit;model;quick" 60 horse_model)
 set_tests_properties(test_gait_file PROPERTIES
     ENVIRONMENT "HORSE_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
 

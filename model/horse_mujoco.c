@@ -3,8 +3,9 @@
  * The MJCF text is generated here from the horse_config, so both engines
  * read the same numbers. MuJoCo provides the multibody dynamics and RK4;
  * everything else (ground springs, slider stops, the controller's efforts)
- * is ours and is written into qfrc_applied by the control callback, which
- * MuJoCo calls at every Runge-Kutta stage. Discrete changes (touchdown,
+ * is ours: the plant both engines share (model/plant.h), written into
+ * qfrc_applied by the control callback, which MuJoCo calls at every
+ * Runge-Kutta stage. Discrete changes (touchdown,
  * lift-off, controller transitions, the ground change) are checked at the
  * end of every fixed step.
  *
@@ -13,6 +14,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "horse_mujoco.h"
+#include "plant.h"
 
 #include <mujoco/mujoco.h>
 
@@ -34,21 +36,6 @@ typedef struct mj_discrete {
     long events;
 } mj_discrete;
 
-/* Energy integrals (J), integrated with the RK4 weights. */
-typedef struct mj_work {
-    double hip[LIMB_COUNT], leg[LIMB_COUNT], back, neck;
-    double ground_loss, stop_loss;
-} mj_work;
-
-/* Everything the joints and feet receive at one state (as horse_sim's Efforts). */
-typedef struct mj_efforts {
-    horse_commands cmd;
-    double stop_force[LIMB_COUNT];  /* N on the slider, + lengthening */
-    double foot_fx[LIMB_COUNT], foot_fz[LIMB_COUNT];
-    double elastic;                 /* J, ground and stop springs */
-    double ground_loss_rate, stop_loss_rate; /* W */
-} mj_efforts;
-
 struct horse_mj {
     horse_config cfg;
     char *xml;
@@ -60,13 +47,14 @@ struct horse_mj {
     int v_x, v_z, v_pitch, v_back, v_neck, v_hip[LIMB_COUNT], v_leg[LIMB_COUNT];
     double *qpos0, *qvel0;          /* initial state */
     mj_discrete disc0, disc;
-    double hold_q[10];              /* DRIVE_HOLD targets, as horse_sim */
-    mj_work work;
+    plant_hold hold;                /* DRIVE_HOLD targets, as horse_sim */
+    plant_book work;                /* energy integrals (J), integrated with the RK4 weights */
     double *jac;                    /* 3 x nv scratch */
+    double *jac_foot;               /* LIMB_COUNT x 3 x nv: each foot's translational Jacobian */
     /* RK4 stage bookkeeping: >= 0 inside mj_step (stage index), -1 outside. */
     int stage;
     long evaluations;
-    mj_efforts last;                /* efforts of the latest evaluation */
+    plant_efforts last;             /* efforts of the latest evaluation */
     double prev_foot_x[LIMB_COUNT], prev_foot_z[LIMB_COUNT];
     double locate_window;           /* s, 0: changes at step boundaries (the paper's scheme) */
     double *snap;                   /* qpos, qvel of the step's start (located mode) */
@@ -205,23 +193,6 @@ static mjModel *load_xml(const char *xml, char *err, size_t errlen)
 
 /* ------------------------------------------------------------ physics */
 
-typedef struct one_sided_t {
-    double force, elastic, loss_rate;
-} one_sided_t;
-
-/* A spring-damper that only pushes (as horse_sim.cpp's one_sided):
- * penetration pen >= 0 at rate pen_rate. */
-static one_sided_t one_sided(double k, double c, double pen, double pen_rate)
-{
-    one_sided_t r = {0.0, 0.0, 0.0};
-    if (pen <= 0.0)
-        return r;
-    r.force = fmax(0.0, k * pen + c * pen_rate);
-    r.elastic = 0.5 * k * pen * pen;
-    r.loss_rate = pen_rate * (r.force - k * pen);
-    return r;
-}
-
 static void sensors(const horse_mj *h, horse_sensors *in)
 {
     const mjData *d = h->d;
@@ -239,87 +210,57 @@ static void sensors(const horse_mj *h, horse_sensors *in)
     in->neck_rate = d->qvel[h->v_neck];
 }
 
-static void drive(const horse_mj *h, const horse_sensors *in, horse_commands *cmd)
-{
-    memset(cmd, 0, sizeof *cmd);
-    if (h->cfg.sim.drive == DRIVE_GALLOP) {
-        control_commands(&h->cfg.control, &h->cfg.gait, &h->disc.ctrl, in, cmd);
-    } else if (h->cfg.sim.drive == DRIVE_HOLD) {
-        /* The same stiff holds as horse_sim's drive(). */
-        const double kr = 2e4, cr = 500, kl = 2e5, cl = 2000;
-        for (int i = 0; i < LIMB_COUNT; i++) {
-            cmd->hip_torque[i] = -kr * (in->limb_angle[i] - h->hold_q[2 * i]) - cr * in->limb_rate[i];
-            cmd->leg_force[i] = -kl * (in->leg_length[i] - h->hold_q[2 * i + 1]) - cl * in->leg_rate[i];
-        }
-        cmd->back_torque = -kr * (in->back_angle - h->hold_q[8]) - cr * in->back_rate;
-        cmd->neck_torque = -kr * (in->neck_angle - h->hold_q[9]) - cr * in->neck_rate;
-    }
-}
-
 /* Foot position and velocity (the lower leg's frame origin); leaves the
- * translational Jacobian of the foot in h->jac (3 x nv, row-major). */
-static void foot_state(horse_mj *h, int i, double p[3], double v[3])
+ * translational Jacobian of the foot in jac (3 x nv, row-major). */
+static void foot_state(horse_mj *h, int i, double *jac, plant_foot *f)
 {
     const mjModel *m = h->m;
     const mjData *d = h->d;
     int b = h->b_lower[i];
-    memcpy(p, d->xpos + 3 * b, 3 * sizeof *p);
-    mj_jacBody(m, d, h->jac, NULL, b);
+    double v[3];
+    mj_jacBody(m, d, jac, NULL, b);
     for (int r = 0; r < 3; r++) {
         v[r] = 0.0;
         for (int k = 0; k < m->nv; k++)
-            v[r] += h->jac[r * m->nv + k] * d->qvel[k];
+            v[r] += jac[r * m->nv + k] * d->qvel[k];
     }
+    f->x = d->xpos[3 * b + 0];
+    f->z = d->xpos[3 * b + 2];
+    f->vx = v[0];
+    f->vz = v[2];
 }
 
-/* Efforts at the present kinematics (after mj_fwdPosition/mj_fwdVelocity);
- * with qfrc != NULL also writes the generalized forces of them all. */
-static void efforts(horse_mj *h, mj_efforts *e, double *qfrc)
+/* Efforts at the present kinematics (after mj_fwdPosition/mj_fwdVelocity),
+ * made by the shared plant from the sensors left in *in; with qfrc != NULL
+ * also writes the generalized forces of them all. MuJoCo keeps no sliding
+ * anchor, so it passes the plant mu = 0: the anchor always sticks, whatever
+ * ground.mu says (docs/mujoco.md). */
+static void efforts(horse_mj *h, plant_efforts *e, horse_sensors *in, double *qfrc)
 {
-    const horse_body_params *b = &h->cfg.body;
     const horse_ground_params *g = &h->cfg.ground;
     const mj_discrete *ds = &h->disc;
     int nv = h->m->nv;
-    horse_sensors in;
-    sensors(h, &in);
-    drive(h, &in, &e->cmd);
-    e->elastic = e->ground_loss_rate = e->stop_loss_rate = 0.0;
-    if (qfrc)
-        memset(qfrc, 0, (size_t)nv * sizeof *qfrc);
+    plant_foot feet[LIMB_COUNT] = {{0}};
+    sensors(h, in);
+    for (int i = 0; i < LIMB_COUNT; i++)
+        if (g->enabled && ds->contact[i])
+            foot_state(h, i, h->jac_foot + (size_t)i * 3 * nv, &feet[i]);
+    plant_efforts_at(&h->cfg, &ds->ctrl, &h->hold, in, ds->k_scale, 0.0, ds->anchor_x, feet, e);
+    if (!qfrc)
+        return;
+    memset(qfrc, 0, (size_t)nv * sizeof *qfrc);
     for (int i = 0; i < LIMB_COUNT; i++) {
-        one_sided_t lo = one_sided(b->stop_stiffness, b->stop_damping, b->leg_min_length - in.leg_length[i],
-                                   -in.leg_rate[i]);
-        one_sided_t hi = one_sided(b->stop_stiffness, b->stop_damping, in.leg_length[i] - b->leg_max_length,
-                                   in.leg_rate[i]);
-        e->stop_force[i] = lo.force - hi.force;
-        e->elastic += lo.elastic + hi.elastic;
-        e->stop_loss_rate += lo.loss_rate + hi.loss_rate;
-        if (qfrc) {
-            qfrc[h->v_hip[i]] += e->cmd.hip_torque[i];
-            qfrc[h->v_leg[i]] += e->cmd.leg_force[i] + e->stop_force[i];
-        }
-
-        e->foot_fx[i] = e->foot_fz[i] = 0.0;
+        qfrc[h->v_hip[i]] += e->cmd.hip_torque[i];
+        qfrc[h->v_leg[i]] += e->cmd.leg_force[i] + e->stop_force[i];
         if (!g->enabled || !ds->contact[i])
             continue;
-        double p[3], v[3];
-        foot_state(h, i, p, v);
-        double kz = g->k_z * ds->k_scale, kx = g->k_x * ds->k_scale;
-        one_sided_t z = one_sided(kz, g->c_z, -p[2], -v[2]);
-        double dx = p[0] - ds->anchor_x[i];
-        e->foot_fz[i] = z.force;
-        e->foot_fx[i] = -kx * dx - g->c_x * v[0];
-        e->elastic += z.elastic + 0.5 * kx * dx * dx;
-        e->ground_loss_rate += z.loss_rate + g->c_x * v[0] * v[0];
         /* A force f at the foot is J^T f in generalized coordinates. */
-        if (qfrc)
-            for (int k = 0; k < nv; k++)
-                qfrc[k] += h->jac[0 * nv + k] * e->foot_fx[i] + h->jac[2 * nv + k] * e->foot_fz[i];
+        const double *jac = h->jac_foot + (size_t)i * 3 * nv;
+        for (int k = 0; k < nv; k++)
+            qfrc[k] += jac[0 * nv + k] * e->foot_fx[i] + jac[2 * nv + k] * e->foot_fz[i];
     }
-    if (qfrc) {
-        qfrc[h->v_back] += e->cmd.back_torque;
-        qfrc[h->v_neck] += e->cmd.neck_torque;
-    }
+    qfrc[h->v_back] += e->cmd.back_torque;
+    qfrc[h->v_neck] += e->cmd.neck_torque;
 }
 
 /* MuJoCo's callbacks are process-wide; the horse being stepped in this
@@ -337,21 +278,17 @@ static void control_callback(const mjModel *m, mjData *d)
     horse_mj *h = active;
     if (!h || h->d != d || h->m != m)
         return;
-    mj_efforts *e = &h->last;
-    efforts(h, e, d->qfrc_applied);
+    plant_efforts *e = &h->last;
+    horse_sensors in;
+    efforts(h, e, &in, d->qfrc_applied);
     h->evaluations++;
     if (h->stage < 0 || h->stage > 3)
         return;
     double w = RK4_WEIGHT[h->stage++] * m->opt.timestep;
-    mj_work *k = &h->work;
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        k->hip[i] += w * e->cmd.hip_torque[i] * d->qvel[h->v_hip[i]];
-        k->leg[i] += w * e->cmd.leg_force[i] * d->qvel[h->v_leg[i]];
-    }
-    k->back += w * e->cmd.back_torque * d->qvel[h->v_back];
-    k->neck += w * e->cmd.neck_torque * d->qvel[h->v_neck];
-    k->ground_loss += w * e->ground_loss_rate;
-    k->stop_loss += w * e->stop_loss_rate;
+    plant_book add;
+    plant_book_rates(w, e, &in, &add);
+    /* friction_loss stays exactly 0: with mu = 0 its rate is +0. */
+    plant_book_add(&h->work, &add);
 }
 
 /* ------------------------------------------------------------ model */
@@ -408,6 +345,14 @@ static int lookup(horse_mj *h, char *err, size_t errlen)
 static double foot_z(const horse_mj *h, int i) { return h->d->xpos[3 * h->b_lower[i] + 2]; }
 static double foot_x(const horse_mj *h, int i) { return h->d->xpos[3 * h->b_lower[i] + 0]; }
 
+/* DRIVE_HOLD's targets: the joints as they are now. */
+static void hold_here(horse_mj *h)
+{
+    horse_sensors pose;
+    sensors(h, &pose);
+    plant_hold_capture(&pose, &h->hold);
+}
+
 /* A full initial state from the config ([state], its t taken as 0) in
  * place of the airborne start, as horse_sim's apply_state(). */
 static void given_state(horse_mj *h)
@@ -426,11 +371,8 @@ static void given_state(horse_mj *h)
         d->qvel[h->v_hip[i]] = g->u[HQ_ANGLE + i];
         d->qpos[h->q_leg[i]] = g->q[HQ_LENGTH + i];
         d->qvel[h->v_leg[i]] = g->u[HQ_LENGTH + i];
-        h->hold_q[2 * i] = g->q[HQ_ANGLE + i];
-        h->hold_q[2 * i + 1] = g->q[HQ_LENGTH + i];
     }
-    h->hold_q[8] = g->q[HQ_BACK];
-    h->hold_q[9] = g->q[HQ_NECK];
+    hold_here(h);
     mj_discrete *ds = &h->disc;
     ds->ctrl = g->ctrl;
     for (int i = 0; i < LIMB_COUNT; i++) {
@@ -438,7 +380,7 @@ static void given_state(horse_mj *h)
         ds->anchor_x[i] = g->anchor_x[i];
     }
     ds->ground_stage = g->ground_stage;
-    ds->k_scale = g->ground_stage == 2 ? h->cfg.ground.k_after / h->cfg.ground.k_z : 1.0;
+    ds->k_scale = plant_ground_k_scale(&h->cfg.ground, g->ground_stage);
     mj_kinematics(h->m, d);
 }
 
@@ -465,12 +407,7 @@ static void initial_state(horse_mj *h)
     d->qvel[h->v_z] = c->start.vz;
     d->qvel[h->v_pitch] = c->start.pitch_rate;
     mj_kinematics(h->m, d);
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        h->hold_q[2 * i] = d->qpos[h->q_hip[i]];
-        h->hold_q[2 * i + 1] = d->qpos[h->q_leg[i]];
-    }
-    h->hold_q[8] = d->qpos[h->q_back];
-    h->hold_q[9] = d->qpos[h->q_neck];
+    hold_here(h);
 
     mj_discrete *ds = &h->disc;
     memset(ds, 0, sizeof *ds);
@@ -539,10 +476,11 @@ horse_mj *horse_mj_create(const horse_config *c, char *err, size_t errlen)
     }
     h->d = mj_makeData(h->m);
     h->jac = calloc(3 * (size_t)h->m->nv, sizeof *h->jac);
+    h->jac_foot = calloc(LIMB_COUNT * 3 * (size_t)h->m->nv, sizeof *h->jac_foot);
     h->qpos0 = calloc((size_t)h->m->nq, sizeof *h->qpos0);
     h->qvel0 = calloc((size_t)h->m->nv, sizeof *h->qvel0);
     h->snap = calloc((size_t)(h->m->nq + h->m->nv), sizeof *h->snap);
-    if (!h->d || !h->jac || !h->qpos0 || !h->qvel0 || !h->snap) {
+    if (!h->d || !h->jac || !h->jac_foot || !h->qpos0 || !h->qvel0 || !h->snap) {
         snprintf(err, errlen, "out of memory");
         horse_mj_destroy(h);
         return NULL;
@@ -568,6 +506,7 @@ void horse_mj_destroy(horse_mj *h)
     if (h->m)
         mj_deleteModel(h->m);
     free(h->jac);
+    free(h->jac_foot);
     free(h->qpos0);
     free(h->qvel0);
     free(h->snap);
@@ -670,7 +609,7 @@ static void fill_sample(horse_mj *h, double e0, horse_sample *o)
     const mjModel *m = h->m;
     const mjData *d = h->d;
     const mj_discrete *ds = &h->disc;
-    const mj_efforts *e = &h->last;
+    const plant_efforts *e = &h->last;
     whole w;
     whole_body(h, 1, &w);
     memset(o, 0, sizeof *o);
@@ -699,72 +638,38 @@ static void fill_sample(horse_mj *h, double e0, horse_sample *o)
         o->foot_z[i] = foot_z(h, i);
         o->hip_torque[i] = e->cmd.hip_torque[i];
         o->leg_force[i] = e->cmd.leg_force[i];
-        o->work_hip[i] = h->work.hip[i];
-        o->work_leg[i] = h->work.leg[i];
-        o->work_actuators += o->work_hip[i] + o->work_leg[i];
     }
-    o->work_back = h->work.back;
-    o->work_neck = h->work.neck;
-    o->work_actuators += o->work_back + o->work_neck;
-    o->dissipated_ground = h->work.ground_loss + ds->lost_elastic;
-    o->dissipated_stops = h->work.stop_loss;
     double ke = 0.0;
     mj_mulM(m, d, h->jac, d->qvel);
     for (int k = 0; k < m->nv; k++)
         ke += 0.5 * d->qvel[k] * h->jac[k];
-    o->e_kinetic = ke;
-    o->e_gravity = w.mass * h->cfg.body.gravity * w.com[2];
-    o->e_elastic = e->elastic;
-    o->energy_balance = (o->e_kinetic + o->e_gravity + o->e_elastic - e0) -
-                        (o->work_actuators - o->dissipated_ground - o->dissipated_stops);
+    /* Nothing injected: MuJoCo makes no push or step down at the ground change. */
+    plant_book_sample(&h->work, ds->lost_elastic, 0.0, ke, w.mass * h->cfg.body.gravity * w.com[2], e->elastic,
+                      e0, o);
 }
 
-/* The fall test of horse_sim.cpp's fell(), on MuJoCo's kinematics. */
+/* The fall test's heights (plant_height_fn): a point of a trunk segment,
+ * from MuJoCo's frame of its body. */
+static double segment_height(const void *engine, int segment, double x, double z)
+{
+    const horse_mj *h = engine;
+    int body = segment == PLANT_RUMP ? h->b_rump : segment == PLANT_HEAD ? h->b_head : h->b_body;
+    const double *R = h->d->xmat + 9 * body, *o = h->d->xpos + 3 * body;
+    return o[2] + R[6] * x + R[8] * z;
+}
+
+/* The fall test (plant_fell), on MuJoCo's kinematics. */
 static int fell(const horse_mj *h, char *why, size_t n)
 {
     const mjModel *m = h->m;
     const mjData *d = h->d;
-    const horse_body_params *b = &h->cfg.body;
-    for (int k = 0; k < m->nq; k++)
-        if (!isfinite(d->qpos[k]) || !isfinite(d->qvel[k])) {
-            snprintf(why, n, "the state is not finite");
-            return 1;
-        }
-    if (!h->cfg.ground.enabled || h->cfg.sim.drive != DRIVE_GALLOP)
-        return 0;
-    struct {
-        int body;
-        double x, z;
-        const char *name;
-    } pts[] = {
-        {h->b_rump, -b->rump_length, -b->trunk_depth / 2, "the rump"},
-        {h->b_rump, -b->rump_length, b->trunk_depth / 2, "the rump"},
-        {h->b_body, 0, -b->trunk_depth / 2, "the belly"},
-        {h->b_body, b->body_length, -b->trunk_depth / 2, "the chest"},
-        {h->b_body, b->body_length, b->trunk_depth / 2, "the withers"},
-        {h->b_head, b->nose_x, b->nose_z, "the head"},
-    };
-    for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
-        const double *R = d->xmat + 9 * pts[k].body, *o = d->xpos + 3 * pts[k].body;
-        double z = o[2] + R[6] * pts[k].x + R[8] * pts[k].z;
-        if (z < 0) {
-            snprintf(why, n, "%s touched the ground", pts[k].name);
-            return 1;
-        }
-    }
-    double pitch = d->qpos[h->q_pitch];
-    if (fabs(pitch) > 1.2) {
-        snprintf(why, n, "body pitch %.2f rad is beyond +-1.2 rad", pitch);
-        return 1;
-    }
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        double a = d->qpos[h->q_hip[i]];
-        if (fabs(a) > 2.0) {
-            snprintf(why, n, "%s limb angle %.2f rad is beyond +-2 rad (the leg spun)", control_limb_name(i), a);
-            return 1;
-        }
-    }
-    return 0;
+    int finite = 1;
+    for (int k = 0; k < m->nq && finite; k++)
+        finite = isfinite(d->qpos[k]) && isfinite(d->qvel[k]);
+    double angle[LIMB_COUNT];
+    for (int i = 0; i < LIMB_COUNT; i++)
+        angle[i] = d->qpos[h->q_hip[i]];
+    return plant_fell(&h->cfg, finite, segment_height, h, d->qpos[h->q_pitch], angle, why, n);
 }
 
 static void fire_callbacks(const horse_mj *h, const horse_control_state *before, double t)
@@ -804,8 +709,7 @@ static void step_boundary(horse_mj *h)
             if (h->on_event)
                 h->on_event(HORSE_EV_TOUCHDOWN, i, t, h->user);
         } else if (ds->contact[i] && z > 0.0) {
-            double dx = x - ds->anchor_x[i];
-            ds->lost_elastic += 0.5 * c->ground.k_x * ds->k_scale * dx * dx;
+            ds->lost_elastic += plant_ground_liftoff_elastic(&c->ground, ds->k_scale, x, ds->anchor_x[i]);
             ds->contact[i] = 0;
             ds->events++;
             changed = 1;
@@ -815,19 +719,9 @@ static void step_boundary(horse_mj *h)
         h->prev_foot_x[i] = x;
         h->prev_foot_z[i] = z;
     }
-    if (c->ground.change_time >= 0 && ds->ground_stage == 0 && t >= c->ground.change_time) {
-        ds->ground_stage = 1;
+    /* The stiffness change only: MuJoCo makes no push or step down. */
+    if (plant_ground_change(&c->ground, t, ds->contact, &ds->ground_stage, &ds->k_scale) & PLANT_CHANGE_DUE)
         ds->events++;
-    }
-    if (ds->ground_stage == 1) {
-        int airborne = 1;
-        for (int i = 0; i < LIMB_COUNT; i++)
-            airborne = airborne && !ds->contact[i];
-        if (airborne) {
-            ds->k_scale = c->ground.k_after / c->ground.k_z;
-            ds->ground_stage = 2;
-        }
-    }
     if (c->sim.drive != DRIVE_GALLOP)
         return;
     horse_sensors in;
@@ -899,7 +793,7 @@ static double advance(horse_mj *h, double dt)
     sensors(h, &in);
     control_witnesses(&h->cfg.control, &h->cfg.gait, &h->disc.ctrl, &in, w0);
     double t0 = d->time;
-    mj_work work0 = h->work;
+    plant_book work0 = h->work;
     memcpy(h->snap, d->qpos, (size_t)nq * sizeof *d->qpos);
     memcpy(h->snap + nq, d->qvel, (size_t)nv * sizeof *d->qvel);
     rk4_step(h, dt);

@@ -1,12 +1,16 @@
-// The horse on Simbody: bodies and joints, compliant ground, controller
-// coupling, events, integrators and the energy book. The only C++ of the
-// project; everything outside model/ sees horse.h alone.
+// The horse on Simbody: bodies and joints, controller coupling, events,
+// integrators and the energy book's integrals. The forces of the ground,
+// the stops and the hold servos, the fall test and the energy book's sums
+// are the engine-neutral plant (model/plant.h), which the MuJoCo peer
+// shares. The only C++ of the project; everything outside model/ sees
+// horse.h alone.
 //
 // Simbody works in x-y with y up; the C interface reports x-z with z up.
 // Compile with -UNDEBUG (Debian's Simbody is built without NDEBUG).
 #include <Simbody.h>
 
 #include "horse.h"
+#include "plant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,33 +49,8 @@ enum {
     Z_COUNT
 };
 
-// A spring-damper that only pushes: penetration d >= 0 at rate d_rate.
-// Returns the pushing force; elastic energy and dissipated power alongside.
-struct OneSided {
-    double force, elastic, loss_rate;
-};
-OneSided one_sided(double k, double c, double d, double d_rate)
-{
-    OneSided r{0.0, 0.0, 0.0};
-    if (d <= 0.0)
-        return r;
-    r.force = std::max(0.0, k * d + c * d_rate);
-    r.elastic = 0.5 * k * d * d;
-    // Elastic energy released minus work delivered to the body.
-    r.loss_rate = d_rate * (r.force - k * d);
-    return r;
-}
-
-// Everything the joints and feet receive at one state.
-struct Efforts {
-    horse_commands cmd;            // actuator efforts as applied
-    double stop_force[LIMB_COUNT]; // N on the slider, + lengthening
-    double foot_fx[LIMB_COUNT], foot_fz[LIMB_COUNT];
-    double stick_fx[LIMB_COUNT];   // N, the horizontal force were the anchor to stick
-    double anchor_v[LIMB_COUNT];   // m/s, velocity of a sliding anchor (0 when it sticks)
-    double elastic;                // J, ground and stop springs
-    double ground_loss_rate, stop_loss_rate, friction_loss_rate;  // W
-};
+// Everything the joints and feet receive at one state (model/plant.h).
+using Efforts = plant_efforts;
 
 // The State's q, u and z as plain arrays (Simbody keeps them contiguous);
 // element access through Vector goes through a non-inline helper per call.
@@ -90,7 +69,7 @@ struct horse_sim {
     std::unique_ptr<MobilizedBody::Slider> leg[LIMB_COUNT];
     mutable DiscreteVariableIndex disc_ix;
     mutable ZIndex z0;
-    double hold_q[13];             // DRIVE_HOLD targets
+    plant_hold hold;               // DRIVE_HOLD targets
     // Positions of each joint's coordinate in the State's q and u (fixed
     // after realizeModel); reading them directly avoids Simbody's lookups.
     int qi_hip[LIMB_COUNT], qi_leg[LIMB_COUNT], qi_back, qi_neck;
@@ -147,68 +126,28 @@ struct horse_sim {
         in->neck_rate = u[ui_neck];
     }
 
-    void drive(const State &s, const horse_sensors &in, horse_commands *cmd) const
+    // Efforts at a state realized to Velocity (the ground, stops and drive of
+    // model/plant.h, with the Coulomb anchors of ground.mu), and the sensors
+    // they were made from.
+    void efforts(const State &s, Efforts *e, horse_sensors *in) const
     {
-        std::memset(cmd, 0, sizeof *cmd);
-        if (cfg.sim.drive == DRIVE_GALLOP) {
-            control_commands(&cfg.control, &cfg.gait, &disc(s).ctrl, &in, cmd);
-        } else if (cfg.sim.drive == DRIVE_HOLD) {
-            // Stiff joint holds for standing tests: near-rigid, well damped.
-            const double kr = 2e4, cr = 500, kl = 2e5, cl = 2000;
-            for (int i = 0; i < LIMB_COUNT; i++) {
-                cmd->hip_torque[i] = -kr * (in.limb_angle[i] - hold_q[2 * i]) - cr * in.limb_rate[i];
-                cmd->leg_force[i] = -kl * (in.leg_length[i] - hold_q[2 * i + 1]) - cl * in.leg_rate[i];
-            }
-            cmd->back_torque = -kr * (in.back_angle - hold_q[8]) - cr * in.back_rate;
-            cmd->neck_torque = -kr * (in.neck_angle - hold_q[9]) - cr * in.neck_rate;
+        sensors(s, in);
+        const Discrete &d = disc(s);
+        plant_foot feet[LIMB_COUNT] = {};
+        double anchor_x[LIMB_COUNT] = {};
+        for (int i = 0; i < LIMB_COUNT; i++) {
+            if (!cfg.ground.enabled || !d.contact[i])
+                continue;
+            Vec3 p = foot(s, i), v = foot_velocity(s, i);
+            feet[i] = plant_foot{p[0], p[1], v[0], v[1]};
+            anchor_x[i] = anchor(s, d, i);
         }
+        plant_efforts_at(&cfg, &d.ctrl, &hold, in, d.k_scale, cfg.ground.mu, anchor_x, feet, e);
     }
-
-    // Efforts at a state realized to Velocity.
     void efforts(const State &s, Efforts *e) const
     {
         horse_sensors in;
-        sensors(s, &in);
-        drive(s, in, &e->cmd);
-        const Discrete &d = disc(s);
-        const horse_body_params &b = cfg.body;
-        const horse_ground_params &g = cfg.ground;
-        e->elastic = e->ground_loss_rate = e->stop_loss_rate = e->friction_loss_rate = 0.0;
-        for (int i = 0; i < LIMB_COUNT; i++) {
-            // Slider stops: push back into [min, max] only.
-            OneSided lo = one_sided(b.stop_stiffness, b.stop_damping,
-                                    b.leg_min_length - in.leg_length[i], -in.leg_rate[i]);
-            OneSided hi = one_sided(b.stop_stiffness, b.stop_damping,
-                                    in.leg_length[i] - b.leg_max_length, in.leg_rate[i]);
-            e->stop_force[i] = lo.force - hi.force;
-            e->elastic += lo.elastic + hi.elastic;
-            e->stop_loss_rate += lo.loss_rate + hi.loss_rate;
-
-            e->foot_fx[i] = e->foot_fz[i] = e->stick_fx[i] = e->anchor_v[i] = 0.0;
-            if (!g.enabled || !d.contact[i])
-                continue;
-            Vec3 p = foot(s, i), v = foot_velocity(s, i);
-            double kz = g.k_z * d.k_scale, kx = g.k_x * d.k_scale;
-            OneSided z = one_sided(kz, g.c_z, -p[1], -v[1]);
-            double dx = p[0] - anchor(s, d, i);
-            e->foot_fz[i] = z.force;
-            e->stick_fx[i] = -kx * dx - g.c_x * v[0];
-            // Coulomb ground: the spring-damper sits in series with a slider
-            // that carries at most mu Fz. Where sticking would need more, the
-            // force stays on the cone and the anchor moves at the velocity that
-            // makes the damper carry it; at the cone's edge that velocity is 0,
-            // so stick and slip join continuously.
-            double fx = e->stick_fx[i];
-            if (g.mu > 0.0)
-                fx = std::max(-g.mu * z.force, std::min(g.mu * z.force, fx));
-            double va = g.mu > 0.0 ? (fx - e->stick_fx[i]) / g.c_x : 0.0;
-            double rel = v[0] - va;
-            e->anchor_v[i] = va;
-            e->foot_fx[i] = fx;
-            e->elastic += z.elastic + 0.5 * kx * dx * dx;
-            e->ground_loss_rate += z.loss_rate + g.c_x * rel * rel;
-            e->friction_loss_rate += -e->foot_fx[i] * va;
-        }
+        efforts(s, e, &in);
     }
 
     // m, where the foot's horizontal ground spring is anchored now.
@@ -278,9 +217,11 @@ public:
     {
         const horse_sim &h = *h_;
         Efforts e;
-        h.efforts(s, &e);
+        horse_sensors in;
+        h.efforts(s, &e, &in);
+        plant_book rate;
+        plant_book_rates(1.0, &e, &in, &rate);
         double *zdot = &h.forces.updZDot(s)[h.z0];
-        const double *u = raw(s.getU());
         // Mobility forces by the State's u index, foot forces on the lower
         // leg's origin (the foot): the same as applyOneMobilityForce and
         // applyForceToBodyPoint, without their per-call look-ups.
@@ -290,8 +231,8 @@ public:
             mf[h.ui_leg[i]] += e.cmd.leg_force[i] + e.stop_force[i];
             if (e.foot_fx[i] != 0.0 || e.foot_fz[i] != 0.0)
                 bodyForces[h.foot_body[i]][1] += Vec3(e.foot_fx[i], e.foot_fz[i], 0);
-            zdot[Z_HIP + i] = e.cmd.hip_torque[i] * u[h.ui_hip[i]];
-            zdot[Z_LEG + i] = e.cmd.leg_force[i] * u[h.ui_leg[i]];
+            zdot[Z_HIP + i] = rate.hip[i];
+            zdot[Z_LEG + i] = rate.leg[i];
             zdot[Z_SLIP + i] = e.anchor_v[i];
         }
         for (const horse_sim::Weight &w : h.weights) {
@@ -300,11 +241,11 @@ public:
         }
         mf[h.ui_back] += e.cmd.back_torque;
         mf[h.ui_neck] += e.cmd.neck_torque;
-        zdot[Z_BACK] = e.cmd.back_torque * u[h.ui_back];
-        zdot[Z_NECK] = e.cmd.neck_torque * u[h.ui_neck];
-        zdot[Z_GROUND_LOSS] = e.ground_loss_rate;
-        zdot[Z_STOP_LOSS] = e.stop_loss_rate;
-        zdot[Z_FRICTION_LOSS] = e.friction_loss_rate;
+        zdot[Z_BACK] = rate.back;
+        zdot[Z_NECK] = rate.neck;
+        zdot[Z_GROUND_LOSS] = rate.ground_loss;
+        zdot[Z_STOP_LOSS] = rate.stop_loss;
+        zdot[Z_FRICTION_LOSS] = rate.friction_loss;
     }
 
     Real calcPotentialEnergy(const State &s) const override
@@ -354,8 +295,8 @@ public:
             d.td_vx[limb_] = v[0];
             d.td_vz[limb_] = v[1];
         } else {
-            double dx = h_->foot(s, limb_)[0] - h_->anchor(s, d, limb_);
-            d.lost_elastic += 0.5 * h_->cfg.ground.k_x * d.k_scale * dx * dx;
+            d.lost_elastic += plant_ground_liftoff_elastic(&h_->cfg.ground, d.k_scale, h_->foot(s, limb_)[0],
+                                                           h_->anchor(s, d, limb_));
             d.contact[limb_] = 0;
         }
         if (h_->on_event)
@@ -511,18 +452,8 @@ void horse_sim::settle(State &s, double t) const
     system.realize(s, Stage::Velocity);
     Discrete before = disc(s);
     Discrete &d = upd_disc(s);
-    if (d.ground_stage == 0 && cfg.ground.change_time >= 0 && t >= cfg.ground.change_time)
-        d.ground_stage = 1;
-    if (d.ground_stage == 1) {
-        bool airborne = true;
-        for (int i = 0; i < LIMB_COUNT; i++)
-            airborne = airborne && !d.contact[i];
-        if (airborne) {
-            d.k_scale = cfg.ground.k_after / cfg.ground.k_z;
-            d.ground_stage = 2;
-            disturb(s, d);
-        }
-    }
+    if (plant_ground_change(&cfg.ground, t, d.contact, &d.ground_stage, &d.k_scale) & PLANT_CHANGE_MADE)
+        disturb(s, d);
     if (cfg.sim.drive == DRIVE_GALLOP) {
         horse_sensors in;
         sensors(s, &in);
@@ -642,12 +573,9 @@ static void initial_state(horse_sim *h)
     h->body->setOneU(s, 0, c.start.pitch_rate);
     h->system.realize(s, Stage::Velocity);
 
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        h->hold_q[2 * i] = h->hip[i]->getOneQ(s, 0);
-        h->hold_q[2 * i + 1] = h->leg[i]->getOneQ(s, 0);
-    }
-    h->hold_q[8] = h->rump->getOneQ(s, 0);
-    h->hold_q[9] = h->head->getOneQ(s, 0);
+    horse_sensors pose;
+    h->sensors(s, &pose);
+    plant_hold_capture(&pose, &h->hold);
 
     Discrete &d = h->upd_disc(s);
     d.k_scale = 1.0;
@@ -667,12 +595,8 @@ static void initial_state(horse_sim *h)
         horse_state given = c.state;
         given.t = 0.0;
         apply_state(h, given, s, true);
-        for (int i = 0; i < LIMB_COUNT; i++) {
-            h->hold_q[2 * i] = given.q[HQ_ANGLE + i];
-            h->hold_q[2 * i + 1] = given.q[HQ_LENGTH + i];
-        }
-        h->hold_q[8] = given.q[HQ_BACK];
-        h->hold_q[9] = given.q[HQ_NECK];
+        h->sensors(s, &pose);
+        plant_hold_capture(&pose, &h->hold);
     }
     h->initial = s;
 }
@@ -758,7 +682,7 @@ static void fill_sample(const horse_sim *h, const State &s, double e0, horse_sam
     o->neck_angle = h->head->getOneQ(s, 0);
     o->ground_k = h->cfg.ground.k_z * d.k_scale;
     const Vector &z = s.getZ();
-    o->work_actuators = 0;
+    plant_book book;
     for (int i = 0; i < LIMB_COUNT; i++) {
         Vec3 p = h->foot(s, i), v = h->foot_velocity(s, i);
         double trunk_pitch = i >= LIMB_FORE1 ? o->pitch : o->pitch + o->back_angle;
@@ -778,72 +702,47 @@ static void fill_sample(const horse_sim *h, const State &s, double e0, horse_sam
         o->slip[i] = z[h->z0 + Z_SLIP + i];
         o->hip_torque[i] = e.cmd.hip_torque[i];
         o->leg_force[i] = e.cmd.leg_force[i];
-        o->work_hip[i] = z[h->z0 + Z_HIP + i];
-        o->work_leg[i] = z[h->z0 + Z_LEG + i];
-        o->work_actuators += o->work_hip[i] + o->work_leg[i];
+        book.hip[i] = z[h->z0 + Z_HIP + i];
+        book.leg[i] = z[h->z0 + Z_LEG + i];
     }
-    o->work_back = z[h->z0 + Z_BACK];
-    o->work_neck = z[h->z0 + Z_NECK];
-    o->work_actuators += o->work_back + o->work_neck;
-    o->dissipated_ground = z[h->z0 + Z_GROUND_LOSS] + d.lost_elastic;
-    o->dissipated_stops = z[h->z0 + Z_STOP_LOSS];
-    o->dissipated_friction = z[h->z0 + Z_FRICTION_LOSS];
+    book.back = z[h->z0 + Z_BACK];
+    book.neck = z[h->z0 + Z_NECK];
+    book.ground_loss = z[h->z0 + Z_GROUND_LOSS];
+    book.stop_loss = z[h->z0 + Z_STOP_LOSS];
+    book.friction_loss = z[h->z0 + Z_FRICTION_LOSS];
     Energy en = energy(h, s, e);
-    o->e_kinetic = en.kinetic;
-    o->e_gravity = en.gravity;
-    o->e_elastic = en.elastic;
-    o->energy_balance = (en.kinetic + en.gravity + en.elastic - e0) -
-                        (o->work_actuators - o->dissipated_ground - o->dissipated_stops -
-                         o->dissipated_friction) -
-                        d.injected;
+    plant_book_sample(&book, d.lost_elastic, d.injected, en.kinetic, en.gravity, en.elastic, e0, o);
 }
 
-// A trunk segment in the ground, or a state no gallop can reach: the run ends.
+// The fall test's heights (plant_height_fn): a point of a trunk segment.
+struct FallProbe {
+    const horse_sim *h;
+    const State *s;
+};
+static double segment_height(const void *engine, int segment, double x, double z)
+{
+    const FallProbe &p = *static_cast<const FallProbe *>(engine);
+    const MobilizedBody *mb = p.h->body.get();
+    if (segment == PLANT_RUMP)
+        mb = p.h->rump.get();
+    else if (segment == PLANT_HEAD)
+        mb = p.h->head.get();
+    return mb->findStationLocationInGround(*p.s, xz(x, z))[1];
+}
+
+// A trunk segment in the ground, or a state no gallop can reach: the run ends
+// (plant_fell).
 static bool fell(const horse_sim *h, const State &s, char *why, size_t n)
 {
-    const horse_body_params &b = h->cfg.body;
     const Vector &y = s.getY();
-    for (int i = 0; i < y.size(); i++)
-        if (!std::isfinite(y[i])) {
-            std::snprintf(why, n, "the state is not finite");
-            return true;
-        }
-    // Without ground or controller (physics tests) a tumble is no fall.
-    if (!h->cfg.ground.enabled || h->cfg.sim.drive != DRIVE_GALLOP)
-        return false;
-    struct Point {
-        const MobilizedBody *mb;
-        Vec3 p;
-        const char *name;
-    } pts[] = {
-        {h->rump.get(), xz(-b.rump_length, -b.trunk_depth / 2), "the rump"},
-        {h->rump.get(), xz(-b.rump_length, b.trunk_depth / 2), "the rump"},
-        {h->body.get(), xz(0, -b.trunk_depth / 2), "the belly"},
-        {h->body.get(), xz(b.body_length, -b.trunk_depth / 2), "the chest"},
-        {h->body.get(), xz(b.body_length, b.trunk_depth / 2), "the withers"},
-        {h->head.get(), xz(b.nose_x, b.nose_z), "the head"},
-    };
-    for (const Point &pt : pts) {
-        double z = pt.mb->findStationLocationInGround(s, pt.p)[1];
-        if (z < 0) {
-            std::snprintf(why, n, "%s touched the ground", pt.name);
-            return true;
-        }
-    }
-    double pitch = h->body->getOneQ(s, 0);
-    if (std::fabs(pitch) > 1.2) {
-        std::snprintf(why, n, "body pitch %.2f rad is beyond +-1.2 rad", pitch);
-        return true;
-    }
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        double a = h->hip[i]->getOneQ(s, 0);
-        if (std::fabs(a) > 2.0) {
-            std::snprintf(why, n, "%s limb angle %.2f rad is beyond +-2 rad (the leg spun)",
-                          control_limb_name(i), a);
-            return true;
-        }
-    }
-    return false;
+    bool finite = true;
+    for (int i = 0; i < y.size() && finite; i++)
+        finite = std::isfinite(y[i]);
+    double angle[LIMB_COUNT];
+    for (int i = 0; i < LIMB_COUNT; i++)
+        angle[i] = h->hip[i]->getOneQ(s, 0);
+    FallProbe probe{h, &s};
+    return plant_fell(&h->cfg, finite, segment_height, &probe, h->body->getOneQ(s, 0), angle, why, n) != 0;
 }
 
 static Integrator *make_integrator(const horse_sim *h)
@@ -1092,7 +991,7 @@ static void apply_state(const horse_sim *h, const horse_state &hs, State &s, boo
         d.anchor_x[i] = hs.anchor_x[i];
     }
     d.ground_stage = hs.ground_stage;
-    d.k_scale = hs.ground_stage == 2 ? h->cfg.ground.k_after / h->cfg.ground.k_z : 1.0;
+    d.k_scale = plant_ground_k_scale(&h->cfg.ground, hs.ground_stage);
     d.lost_elastic = 0.0;
     d.injected = 0.0;
     d.events = 0;
