@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <math.h>
 #include <spawn.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
@@ -16,6 +17,7 @@
 #include "gait_file.h"
 #include "gait_metrics.h"
 #include "horse.h"
+#include "options.h"
 #include "out_file.h"
 #include "strides.h"
 #ifdef HORSE_WITH_MUJOCO
@@ -24,33 +26,59 @@
 
 extern char **environ;
 
+typedef struct bench_args {
+    const char *gait, *json;
+    int strides, runs;
+    int numerics, search, all, figures, help;
+} bench_args;
+
+#define ARG(field) offsetof(bench_args, field)
+
+static const opt bench_opts[] = {
+    { "--strides", OPT_INTEGER, ARG(strides), 1, 1000, 0, "N", "a whole number", NULL, NULL },
+    { "--runs", OPT_INTEGER, ARG(runs), 1, 64, 0, "R", "a whole number", NULL, NULL },
+    { "--json-out", OPT_STRING, ARG(json), 0, 0, 0, "FILE", "a file name", NULL, NULL },
+    { "--numerics", OPT_FLAG, ARG(numerics), 0, 0, 0, NULL, NULL, NULL,
+      "also time the default integrator against Merson at the paper's\n"
+      "fixed 0.4 ms step (R runs each, as horse check runs a gait) and\n"
+      "give the gait metrics of both beside a Merson 1e-9 reference:\n"
+      "adaptive_vs_fixed_speedup = wall(fixed) / wall(default)" },
+    { "--search", OPT_FLAG, ARG(search), 0, 0, 0, NULL, NULL, NULL,
+      "also time a one-generation horse search (8 candidates a core, 3 s\n"
+      "each) on one thread and on every core (median of 3):\n"
+      "search_parallel_speedup = wall(1 thread) / wall(all cores), the\n"
+      "wall time the search reports for its evaluations (without its\n"
+      "start and the final stability run, which are serial)" },
+    { "--all", OPT_FLAG, ARG(all), 0, 0, 0, NULL, NULL, NULL, "--numerics and --search" },
+    { "--figures", OPT_FLAG, ARG(figures), 0, 0, 0, NULL, NULL, NULL,
+      "also time experiments/figures.sh --force (every figure redone\n"
+      "into figures/out/ from this binary; run from the source tree)" },
+    { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, NULL },
+};
+
+static const opt_command bench_command = {
+    "bench",
+    "usage: horse bench [GAIT.ini] [--strides N] [--runs R] [--json-out FILE]\n"
+    "\n"
+    "Time N strides (default 20, at 0.447 s a stride) of the gait (default\n"
+    "experiments/gaits/gallop-5.2.ini) R times (default 5) on one core, with\n"
+    "no output and with 1 kHz samples, and print the medians: realtime factor\n"
+    "(simulated s per wall s), derivative evaluations per simulated second and\n"
+    "the wall time of one evaluation. --json-out also writes them as JSON\n"
+    "(temporary file, then rename). A run that falls is timed up to the fall\n"
+    "and reported as such. Built with MuJoCo, it also prints mujoco_speed_ratio =\n"
+    "wall(MuJoCo, RK4 at a fixed 0.4 ms) / wall(Simbody, the gait's settings) for the\n"
+    "same gallop and both engines' gait metrics (docs/mujoco.md).\n"
+    "\n",
+    "",
+    NULL, NULL,
+    bench_opts, sizeof bench_opts / sizeof bench_opts[0],
+    ARG(gait), 1, "gait file", 0, 0, 15,
+};
+
 void usage_bench(FILE *f)
 {
-    fprintf(f,
-            "usage: horse bench [GAIT.ini] [--strides N] [--runs R] [--json-out FILE]\n"
-            "\n"
-            "Time N strides (default 20, at 0.447 s a stride) of the gait (default\n"
-            "experiments/gaits/gallop-5.2.ini) R times (default 5) on one core, with\n"
-            "no output and with 1 kHz samples, and print the medians: realtime factor\n"
-            "(simulated s per wall s), derivative evaluations per simulated second and\n"
-            "the wall time of one evaluation. --json-out also writes them as JSON\n"
-            "(temporary file, then rename). A run that falls is timed up to the fall\n"
-            "and reported as such. Built with MuJoCo, it also prints mujoco_speed_ratio =\n"
-            "wall(MuJoCo, RK4 at a fixed 0.4 ms) / wall(Simbody, the gait's settings) for the\n"
-            "same gallop and both engines' gait metrics (docs/mujoco.md).\n"
-            "\n"
-            "  --numerics   also time the default integrator against Merson at the paper's\n"
-            "               fixed 0.4 ms step (R runs each, as horse check runs a gait) and\n"
-            "               give the gait metrics of both beside a Merson 1e-9 reference:\n"
-            "               adaptive_vs_fixed_speedup = wall(fixed) / wall(default)\n"
-            "  --search     also time a one-generation horse search (8 candidates a core, 3 s\n"
-            "               each) on one thread and on every core (median of 3):\n"
-            "               search_parallel_speedup = wall(1 thread) / wall(all cores), the\n"
-            "               wall time the search reports for its evaluations (without its\n"
-            "               start and the final stability run, which are serial)\n"
-            "  --all        --numerics and --search\n"
-            "  --figures    also time experiments/figures.sh --force (every figure redone\n"
-            "               into figures/out/ from this binary; run from the source tree)\n");
+    opt_usage(&bench_command, f);
 }
 
 static double now(void)
@@ -157,22 +185,6 @@ static void bench_extra_init(bench_extra *x)
 {
     memset(x, 0, sizeof *x);
     x->speedup = x->search_speedup = x->figures_wall = NAN;
-}
-
-/* 1 if arg is one of these options. */
-static int bench_extra_option(const char *arg, bench_extra *x)
-{
-    if (!strcmp(arg, "--numerics"))
-        x->numerics = 1;
-    else if (!strcmp(arg, "--search"))
-        x->search = 1;
-    else if (!strcmp(arg, "--figures"))
-        x->figures = 1;
-    else if (!strcmp(arg, "--all"))
-        x->numerics = x->search = 1;
-    else
-        return 0;
-    return 1;
 }
 
 /* Median wall time of runs of cfg; the metrics of the last. */
@@ -566,34 +578,21 @@ static void bench_mj_json(FILE *f, const bench_mj *x)
 
 int cmd_bench(int argc, char **argv)
 {
-    const char *gait = "experiments/gaits/gallop-5.2.ini", *json = NULL;
-    int strides = 20, runs = 5;
+    bench_args a = { .gait = "experiments/gaits/gallop-5.2.ini", .strides = 20, .runs = 5 };
+    int n_gaits;
+    int rc = opt_parse(&bench_command, &a, argc, argv, &n_gaits);
+    if (rc || a.help) {
+        if (a.help && !rc)
+            usage_bench(stdout);
+        return rc;
+    }
+    const char *gait = a.gait, *json = a.json;
+    int strides = a.strides, runs = a.runs;
     bench_extra extra;
     bench_extra_init(&extra);
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage_bench(stdout);
-            return HORSE_EXIT_OK;
-        } else if (!strcmp(argv[i], "--strides") && i + 1 < argc) {
-            strides = atoi(argv[++i]);
-        } else if (!strcmp(argv[i], "--runs") && i + 1 < argc) {
-            runs = atoi(argv[++i]);
-        } else if (!strcmp(argv[i], "--json-out") && i + 1 < argc) {
-            json = argv[++i];
-        } else if (bench_extra_option(argv[i], &extra)) {
-            continue;
-        } else if (argv[i][0] == '-') {
-            fprintf(stderr, "horse bench: unknown option '%s'\n\n", argv[i]);
-            usage_bench(stderr);
-            return HORSE_EXIT_BAD_INPUT;
-        } else {
-            gait = argv[i];
-        }
-    }
-    if (strides < 1 || strides > 1000 || runs < 1 || runs > 64) {
-        fprintf(stderr, "horse bench: --strides must be 1..1000 and --runs 1..64\n");
-        return HORSE_EXIT_BAD_INPUT;
-    }
+    extra.numerics = a.numerics || a.all;
+    extra.search = a.search || a.all;
+    extra.figures = a.figures;
     horse_config c;
     char err[512];
     if (gait_file_read(gait, &c, err, sizeof err) != GAIT_OK) {

@@ -5,12 +5,14 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "interrupt.h"
 #include "commands.h"
+#include "options.h"
 #include "out_file.h"
 #include "recovery.h"
 #include "reference.h"
@@ -18,52 +20,6 @@
 
 #define DEG (180.0 / 3.14159265358979323846)
 #define OUTPUT_INTERVAL 0.002   /* s, as horse check */
-
-void usage_disturb(FILE *f)
-{
-    fprintf(f,
-            "usage: horse disturb GAIT.ini --out DIR [--cut-time S] [--k-after N/m]\n"
-            "                     [--window N] [--max-cycles M] [--time S]\n"
-            "                     [--set section.key=value]...\n"
-            "\n"
-            "The data of the paper's Fig. 7 (there: 6.8 m/s, 964 -> 698 kN/m at t = 3 s,\n"
-            "a new stable limit cycle at t = 8 s, about 10 cycles later). Runs the gait\n"
-            "with [ground] change_time = S and k_after = K: the vertical and horizontal\n"
-            "ground stiffness drop to K at the first moment at or after S with every foot\n"
-            "out of the ground, and stay there. Runs it once more without the cut, for\n"
-            "comparison. The paper's stability test (20 cycles without a significant\n"
-            "trend in apex height, pitch and speed, p < 0.05) is applied to a window of N\n"
-            "cycles starting at each cycle after the cut in turn; the first window that\n"
-            "passes is the new limit cycle, and its first cycle is the recovery cycle\n"
-            "(counted from 0, the first cycle that starts after the cut). Two criteria:\n"
-            "strict, as `horse check` (also every cycle of the window clean), and the\n"
-            "paper's (the trend test alone).\n"
-            "\n"
-            "  --out DIR           output directory (created if missing)\n"
-            "  --cut-time S        requested time of the cut (default %g s)\n"
-            "  --k-after K         ground stiffness after the cut (default %g N/m)\n"
-            "  --window N          cycles in the stability test (default 20)\n"
-            "  --max-cycles M      last recovery cycle looked for (default 30)\n"
-            "  --time S            length of each run (default cut time + (N + M + 2) 0.447 s)\n"
-            "  --set S.K=V         override one gait-file key (repeatable)\n"
-            "  -h, --help          this text\n"
-            "\n"
-            "Files in DIR (CSV with '#' comments and a header row; temporary file, then\n"
-            "rename):\n"
-            "  disturb_com.csv: t_s, com_z_m (with the cut), com_z_uncut_m, ground_k_n_per_m,\n"
-            "    every 2 ms\n"
-            "  disturb_cycles.csv: per cycle: stride, cycle_after_cut, t_start_s, duration_s,\n"
-            "    frequency_hz, apex_m, pitch_td_deg, speed_m_s, clean, and for the window of N\n"
-            "    cycles that starts there: window_p_apex, window_p_pitch, window_p_speed,\n"
-            "    window_clean, window_trends_pass (the paper's test), window_stable (strict;\n"
-            "    nan / -1 where the run holds no full window)\n"
-            "  disturb_summary.csv: one row: the cut, the recovery cycle and time, stride\n"
-            "    frequency before and after, and the paper's numbers\n"
-            "\n"
-            "exit status: 0 done (whether or not the horse recovered or fell: the summary\n"
-            "says), 2 bad input, 1 failure, 130 interrupted.\n",
-            REF_DISTURB_TIME, REF_GROUND_SOFT);
-}
 
 typedef struct disturb_args {
     const char *gait, *out;
@@ -74,13 +30,69 @@ typedef struct disturb_args {
     int help;
 } disturb_args;
 
-static int bad_usage(const char *fmt, const char *what)
+#define ARG(field) offsetof(disturb_args, field)
+
+static const opt disturb_opts[] = {
+    { "--out", OPT_STRING, ARG(out), 0, 0, 0, "DIR", "a directory", NULL,
+      "output directory (created if missing)" },
+    /* The defaults are REF_DISTURB_TIME and REF_GROUND_SOFT (reference.h). */
+    { "--cut-time", OPT_NUMBER, ARG(cut_time), 0, 1e4, 0, "S", "a time", "s",
+      "requested time of the cut (default 3 s)" },
+    { "--k-after", OPT_NUMBER, ARG(k_after), 1e3, 1e9, 0, "K", "a stiffness", "N/m",
+      "ground stiffness after the cut (default 698000 N/m)" },
+    { "--window", OPT_INTEGER, ARG(window), 3, 200, 0, "N", "a whole number", NULL,
+      "cycles in the stability test (default 20)" },
+    { "--max-cycles", OPT_INTEGER, ARG(max_cycles), 0, 200, 0, "M", "a whole number", NULL,
+      "last recovery cycle looked for (default 30)" },
+    { "--time", OPT_NUMBER, ARG(t_end), 1e-3, 1e5, 0, "S", "a time", "s",
+      "length of each run (default cut time + (N + M + 2) 0.447 s)" },
+    { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
+      "override one gait-file key (repeatable)" },
+    { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
+};
+
+static const opt_command disturb_command = {
+    "disturb",
+    "usage: horse disturb GAIT.ini --out DIR [--cut-time S] [--k-after N/m]\n"
+    "                     [--window N] [--max-cycles M] [--time S]\n"
+    "                     [--set section.key=value]...\n"
+    "\n"
+    "The data of the paper's Fig. 7 (there: 6.8 m/s, 964 -> 698 kN/m at t = 3 s,\n"
+    "a new stable limit cycle at t = 8 s, about 10 cycles later). Runs the gait\n"
+    "with [ground] change_time = S and k_after = K: the vertical and horizontal\n"
+    "ground stiffness drop to K at the first moment at or after S with every foot\n"
+    "out of the ground, and stay there. Runs it once more without the cut, for\n"
+    "comparison. The paper's stability test (20 cycles without a significant\n"
+    "trend in apex height, pitch and speed, p < 0.05) is applied to a window of N\n"
+    "cycles starting at each cycle after the cut in turn; the first window that\n"
+    "passes is the new limit cycle, and its first cycle is the recovery cycle\n"
+    "(counted from 0, the first cycle that starts after the cut). Two criteria:\n"
+    "strict, as `horse check` (also every cycle of the window clean), and the\n"
+    "paper's (the trend test alone).\n"
+    "\n",
+    "\n"
+    "Files in DIR (CSV with '#' comments and a header row; temporary file, then\n"
+    "rename):\n"
+    "  disturb_com.csv: t_s, com_z_m (with the cut), com_z_uncut_m, ground_k_n_per_m,\n"
+    "    every 2 ms\n"
+    "  disturb_cycles.csv: per cycle: stride, cycle_after_cut, t_start_s, duration_s,\n"
+    "    frequency_hz, apex_m, pitch_td_deg, speed_m_s, clean, and for the window of N\n"
+    "    cycles that starts there: window_p_apex, window_p_pitch, window_p_speed,\n"
+    "    window_clean, window_trends_pass (the paper's test), window_stable (strict;\n"
+    "    nan / -1 where the run holds no full window)\n"
+    "  disturb_summary.csv: one row: the cut, the recovery cycle and time, stride\n"
+    "    frequency before and after, and the paper's numbers\n"
+    "\n"
+    "exit status: 0 done (whether or not the horse recovered or fell: the summary\n"
+    "says), 2 bad input, 1 failure, 130 interrupted.\n",
+    NULL, NULL,
+    disturb_opts, sizeof disturb_opts / sizeof disturb_opts[0],
+    ARG(gait), 1, "gait file", ARG(sets), ARG(n_sets), 0,
+};
+
+void usage_disturb(FILE *f)
 {
-    fprintf(stderr, "horse disturb: ");
-    fprintf(stderr, fmt, what);
-    fprintf(stderr, "\n\n");
-    usage_disturb(stderr);
-    return HORSE_EXIT_BAD_INPUT;
+    opt_usage(&disturb_command, f);
 }
 
 static int parse_args(int argc, char **argv, disturb_args *a)
@@ -90,53 +102,16 @@ static int parse_args(int argc, char **argv, disturb_args *a)
     a->k_after = REF_GROUND_SOFT;
     a->window = 20;
     a->max_cycles = 30;
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i], *v = NULL;
-        int missing = 0;
-        const char *problem = NULL;
-        if (arg[0] != '-') {
-            if (a->gait)
-                return bad_usage("one gait file only (extra argument '%s')", arg);
-            a->gait = arg;
-        } else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            a->help = 1;
-        } else if (cli_option_value(argc, argv, &i, "--out", &v, &missing)) {
-            if (missing || !v[0])
-                return bad_usage("%s needs a directory", arg);
-            a->out = v;
-        } else if (cli_option_value(argc, argv, &i, "--cut-time", &v, &missing)) {
-            if (missing || !cli_number(v, 0, 1e4, &a->cut_time))
-                return bad_usage("--cut-time: '%s' is not a time in [0, 1e4] s",
-                                 missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--k-after", &v, &missing)) {
-            if (missing || !cli_number(v, 1e3, 1e9, &a->k_after))
-                return bad_usage("--k-after: '%s' is not a stiffness in [1e3, 1e9] N/m",
-                                 missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--window", &v, &missing)) {
-            if (missing || !cli_integer(v, 3, 200, &a->window))
-                return bad_usage("--window: '%s' is not a whole number in [3, 200]",
-                                 missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--max-cycles", &v, &missing)) {
-            if (missing || !cli_integer(v, 0, 200, &a->max_cycles))
-                return bad_usage("--max-cycles: '%s' is not a whole number in [0, 200]",
-                                 missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--time", &v, &missing)) {
-            if (missing || !cli_number(v, 1e-3, 1e5, &a->t_end))
-                return bad_usage("--time: '%s' is not a time in [0.001, 1e5] s",
-                                 missing ? "" : v);
-        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
-            if (problem)
-                return bad_usage("%s", problem);
-        } else {
-            return bad_usage("unknown option '%s'", arg);
-        }
-    }
+    int n_gaits;
+    int rc = opt_parse(&disturb_command, a, argc, argv, &n_gaits);
+    if (rc)
+        return rc;
     if (a->help)
         return HORSE_EXIT_OK;
     if (!a->gait)
-        return bad_usage("%s", "no gait file given");
+        return opt_bad_usage(&disturb_command, "%s", "no gait file given");
     if (!a->out)
-        return bad_usage("%s", "--out DIR is required");
+        return opt_bad_usage(&disturb_command, "%s", "--out DIR is required");
     if (a->t_end == 0)
         a->t_end = a->cut_time + (a->window + a->max_cycles + 2) * REF_CYCLE_TIME;
     return HORSE_EXIT_OK;

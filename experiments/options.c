@@ -117,7 +117,7 @@ static int needs_value(const opt_command *c, const opt *o)
     if (o->kind == OPT_SET)
         return opt_bad_usage(c, "%s", "--set needs section.key=value");
     fprintf(stderr, "horse %s: %s needs %s\n\n", c->name, o->name,
-            o->kind == OPT_STRING && o->noun ? o->noun : "a value");
+            (o->kind == OPT_STRING || o->kind == OPT_LIST) && o->noun ? o->noun : "a value");
     opt_usage(c, stderr);
     return HORSE_EXIT_BAD_INPUT;
 }
@@ -155,6 +155,18 @@ static int take_value(const opt_command *c, void *args, const opt *o, const char
         if (*n == CLI_MAX_SETS)
             return opt_bad_usage(c, "%s", "more than 256 --set options");
         ((const char **)field(args, c->sets))[(*n)++] = v;
+        return 0;
+    }
+    case OPT_LIST: {
+        opt_list *l = field(args, o->dest);
+        if (!v[0])
+            return needs_value(c, o);
+        if (l->n >= (int)o->max || l->n >= OPT_LIST_MAX) {
+            char msg[96];
+            snprintf(msg, sizeof msg, "more than %d %s options", l->n, o->name);
+            return opt_bad_usage(c, "%s", msg);
+        }
+        l->item[l->n++] = v;
         return 0;
     }
     }

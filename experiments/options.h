@@ -18,17 +18,27 @@ enum opt_kind {
     OPT_STRING,      /* const char **dest = the value, which must not be empty */
     OPT_NUMBER,      /* double *dest, a finite number in [min, max] ((min, max] if min_open) */
     OPT_INTEGER,     /* int *dest, a whole number in [min, max] */
-    OPT_SET          /* --set S.K=V: appended to the command's sets (CLI_MAX_SETS) */
+    OPT_SET,         /* --set S.K=V: appended to the command's sets (CLI_MAX_SETS) */
+    OPT_LIST         /* opt_list *dest: each value appended, at most max of them;
+                      * the value must not be empty */
 };
+
+/* The values of a repeatable option other than --set, in order. */
+#define OPT_LIST_MAX 32
+typedef struct opt_list {
+    const char *item[OPT_LIST_MAX];
+    int n;
+} opt_list;
 
 typedef struct opt {
     const char *name;           /* "--time" (OPT_HELP: "--help"; -h is implied) */
     int kind;                   /* enum opt_kind */
     size_t dest;                /* offsetof(the command's argument struct, field) */
-    double min, max;            /* OPT_NUMBER, OPT_INTEGER */
+    double min, max;            /* OPT_NUMBER, OPT_INTEGER; OPT_LIST: max = how many */
     int min_open;               /* OPT_NUMBER: min itself is not allowed */
     const char *metavar;        /* "S"; NULL for flags */
-    const char *noun;           /* what a value is: "a time", "a file name" */
+    const char *noun;           /* what a value is: "a time", "a file name"
+                                 * (OPT_STRING, OPT_LIST: "--out needs a file name") */
     const char *unit;           /* after the range in messages: "s"; NULL: none */
     const char *help;           /* the --help line; '\n' continues it under the column;
                                  * NULL: not listed (the synopsis describes it) */

@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <signal.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "gait_metrics.h"
 #include "interrupt.h"
+#include "options.h"
 #include "out_file.h"
 
 #define MAX_GAITS 16
@@ -24,7 +26,7 @@
 
 static const double probe_times[2] = { 1.0, 10.0 };    /* s, trajectory comparisons */
 
-void usage_precision(FILE *f)
+static void precision_synopsis(FILE *f)
 {
     fprintf(f,
             "usage: horse precision GAIT.ini... [--out DIR] [--accuracies A,A,...]\n"
@@ -45,21 +47,13 @@ void usage_precision(FILE *f)
             "  cost: derivative evaluations, integrator steps (and wall time).\n"
             "Then the cheapest setting (fewest evaluations) whose gait metrics stay\n"
             "within 0.1 %% of the reference, per gait and over all the gaits given.\n"
-            "\n"
-            "  --out DIR           one CSV a gait, DIR/STEM.csv (default\n"
-            "                      figures/out/data/precision); temporary file, renamed\n"
-            "  --accuracies LIST   of the error-controlled runs (default\n"
-            "                      1e-2,1e-3,1e-4,1e-5,1e-6)\n"
-            "  --steps LIST        fixed steps, s (default 1e-3,7e-4,4e-4,2e-4,1e-4; the\n"
-            "                      paper used 4e-4); 'none' for no fixed-step runs\n"
-            "  --integrators LIST  error-controlled integrators (default\n"
-            "                      merson,rk3,feldberg,cpodes); 'none' for none\n"
-            "  --reference A       accuracy of the Merson reference (default 1e-9)\n"
-            "  --wall              also write the wall time of each run (column wall_s;\n"
-            "                      without it the column is nan and the CSV is\n"
-            "                      deterministic; the printed table always shows it)\n"
-            "  --set S.K=V         override one gait-file key (repeatable)\n"
-            "  -h, --help          this text\n"
+            "\n",
+            CYCLES, TRANSIENT);
+}
+
+static void precision_epilog(FILE *f)
+{
+    fprintf(f,
             "\n"
             "Columns: gait, role (reference, convergence: Merson at 10 A, study),\n"
             "integrator, accuracy, fixed_step_s, status, cycles, clean_cycles, evals,\n"
@@ -72,7 +66,7 @@ void usage_precision(FILE *f)
             "exit status: 0 done, 2 bad input, 1 the reference failed or fell or an I/O\n"
             "error, 130 interrupted. A study setting that fails or falls is a row\n"
             "(status), not an error.\n",
-            CYCLES, TRANSIENT, CYCLES);
+            CYCLES);
 }
 
 typedef struct setting {
@@ -88,6 +82,7 @@ typedef struct prec_args {
     const char *out;
     const char *sets[CLI_MAX_SETS];
     int n_sets;
+    const char *acc_text, *steps_text, *int_text;   /* the lists as given; NULL: default */
     double acc[MAX_LIST], steps[MAX_LIST];
     int n_acc, n_steps;
     int integrators[MAX_LIST], n_int;
@@ -95,13 +90,43 @@ typedef struct prec_args {
     int wall, help;
 } prec_args;
 
-static int bad_usage(const char *fmt, const char *what)
+#define ARG(field) offsetof(prec_args, field)
+
+static const opt precision_opts[] = {
+    { "--out", OPT_STRING, ARG(out), 0, 0, 0, "DIR", "a directory", NULL,
+      "one CSV a gait, DIR/STEM.csv (default\n"
+      "figures/out/data/precision); temporary file, renamed" },
+    { "--accuracies", OPT_STRING, ARG(acc_text), 0, 0, 0, "LIST", "a list", NULL,
+      "of the error-controlled runs (default\n"
+      "1e-2,1e-3,1e-4,1e-5,1e-6)" },
+    { "--steps", OPT_STRING, ARG(steps_text), 0, 0, 0, "LIST", "a list", NULL,
+      "fixed steps, s (default 1e-3,7e-4,4e-4,2e-4,1e-4; the\n"
+      "paper used 4e-4); 'none' for no fixed-step runs" },
+    { "--integrators", OPT_STRING, ARG(int_text), 0, 0, 0, "LIST", "a list", NULL,
+      "error-controlled integrators (default\n"
+      "merson,rk3,feldberg,cpodes); 'none' for none" },
+    { "--reference", OPT_NUMBER, ARG(reference), 1e-12, 1e-4, 0, "A", "an accuracy", NULL,
+      "accuracy of the Merson reference (default 1e-9)" },
+    { "--wall", OPT_FLAG, ARG(wall), 0, 0, 0, NULL, NULL, NULL,
+      "also write the wall time of each run (column wall_s;\n"
+      "without it the column is nan and the CSV is\n"
+      "deterministic; the printed table always shows it)" },
+    { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
+      "override one gait-file key (repeatable)" },
+    { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
+};
+
+static const opt_command precision_command = {
+    "precision",
+    NULL, NULL,
+    precision_synopsis, precision_epilog,
+    precision_opts, sizeof precision_opts / sizeof precision_opts[0],
+    ARG(gaits), MAX_GAITS, "gait file", ARG(sets), ARG(n_sets), 0,
+};
+
+void usage_precision(FILE *f)
 {
-    fprintf(stderr, "horse precision: ");
-    fprintf(stderr, fmt, what);
-    fprintf(stderr, "\n\n");
-    usage_precision(stderr);
-    return HORSE_EXIT_BAD_INPUT;
+    opt_usage(&precision_command, f);
 }
 
 /* "1e-3,1e-4" into v (each in [min, max]); "none" is the empty list. */
@@ -155,51 +180,25 @@ static int parse_args(int argc, char **argv, prec_args *a)
     number_list("1e-2,1e-3,1e-4,1e-5,1e-6", 0, 1, a->acc, &a->n_acc);
     number_list("1e-3,7e-4,4e-4,2e-4,1e-4", 0, 1, a->steps, &a->n_steps);
     integrator_list("merson,rk3,feldberg,cpodes", a->integrators, &a->n_int);
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i], *v = NULL;
-        int missing = 0;
-        const char *problem = NULL;
-        if (arg[0] != '-') {
-            if (a->n_gaits == MAX_GAITS)
-                return bad_usage("more than %s gait files", "16");
-            a->gaits[a->n_gaits++] = arg;
-        } else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            a->help = 1;
-        } else if (strcmp(arg, "--wall") == 0) {
-            a->wall = 1;
-        } else if (cli_option_value(argc, argv, &i, "--out", &v, &missing)) {
-            if (missing || !v[0])
-                return bad_usage("%s needs a directory", arg);
-            a->out = v;
-        } else if (cli_option_value(argc, argv, &i, "--accuracies", &v, &missing)) {
-            if (missing || !number_list(v, 1e-12, 0.5, a->acc, &a->n_acc))
-                return bad_usage("--accuracies: '%s' is not 'none' or a comma-separated list "
-                                 "of at most 16 numbers in [1e-12, 0.5]", missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--steps", &v, &missing)) {
-            if (missing || !number_list(v, 1e-6, 5e-3, a->steps, &a->n_steps))
-                return bad_usage("--steps: '%s' is not 'none' or a comma-separated list of at "
-                                 "most 16 steps in [1e-6, 5e-3] s", missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--integrators", &v, &missing)) {
-            if (missing || !integrator_list(v, a->integrators, &a->n_int))
-                return bad_usage("--integrators: '%s' is not 'none' or a comma-separated list "
-                                 "of merson, rk3, feldberg, cpodes", missing ? "" : v);
-        } else if (cli_option_value(argc, argv, &i, "--reference", &v, &missing)) {
-            if (missing || !cli_number(v, 1e-12, 1e-4, &a->reference))
-                return bad_usage("--reference: '%s' is not an accuracy in [1e-12, 1e-4]",
-                                 missing ? "" : v);
-        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
-            if (problem)
-                return bad_usage("%s", problem);
-        } else {
-            return bad_usage("unknown option '%s'", arg);
-        }
-    }
+    int rc = opt_parse(&precision_command, a, argc, argv, &a->n_gaits);
+    if (rc)
+        return rc;
+    const opt_command *c = &precision_command;
+    if (a->acc_text && !number_list(a->acc_text, 1e-12, 0.5, a->acc, &a->n_acc))
+        return opt_bad_usage(c, "--accuracies: '%s' is not 'none' or a comma-separated list "
+                             "of at most 16 numbers in [1e-12, 0.5]", a->acc_text);
+    if (a->steps_text && !number_list(a->steps_text, 1e-6, 5e-3, a->steps, &a->n_steps))
+        return opt_bad_usage(c, "--steps: '%s' is not 'none' or a comma-separated list of at "
+                             "most 16 steps in [1e-6, 5e-3] s", a->steps_text);
+    if (a->int_text && !integrator_list(a->int_text, a->integrators, &a->n_int))
+        return opt_bad_usage(c, "--integrators: '%s' is not 'none' or a comma-separated list "
+                             "of merson, rk3, feldberg, cpodes", a->int_text);
     if (a->help)
         return HORSE_EXIT_OK;
     if (a->n_gaits == 0)
-        return bad_usage("%s", "no gait file given");
+        return opt_bad_usage(c, "%s", "no gait file given");
     if (a->n_int * a->n_acc + a->n_steps == 0)
-        return bad_usage("%s", "nothing to study: no integrator-accuracy pair and no fixed step");
+        return opt_bad_usage(c, "%s", "nothing to study: no integrator-accuracy pair and no fixed step");
     return HORSE_EXIT_OK;
 }
 

@@ -12,6 +12,7 @@
 #include <pthread.h>
 #include <signal.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +21,7 @@
 
 #include "cli.h"
 #include "interrupt.h"
+#include "options.h"
 #include "out_file.h"
 #include "commands.h"
 #include "gait_file.h"
@@ -58,100 +60,6 @@
 #define STRIDE_PERIOD 0.447      /* s, the 0.41 s + 37 ms clock */
 
 #define CKPT_MAGIC "horse-search-checkpoint 1"
-
-void usage_search(FILE *f)
-{
-    fprintf(f,
-            "usage: horse search --speed U --out GAIT.ini [--base BASE.ini] [--seed N]\n"
-            "                    [--threads N] [--population P] [--generations G]\n"
-            "                    [--eval-time S] [--steady W] [--touchdown W]\n"
-            "                    [--gene section.key=min:max]...\n"
-            "                    [--set section.key=value]...\n"
-            "                    [--resume] [--quiet]\n"
-            "\n"
-            "Search the gait parameters for a clean gallop at U m/s with a genetic\n"
-            "algorithm, as the paper does at each speed (section 2.4.3), and write the\n"
-            "best candidate as a gait file. Every parameter that is not a gene comes from\n"
-            "BASE.ini (default: the model's defaults); gait.speed is set to U.\n"
-            "\n"
-            "  --speed U           target speed, m/s, (0, 20] (required)\n"
-            "  --out GAIT.ini      the best gait goes here (required); the checkpoint is\n"
-            "                      GAIT.ini.ckpt, rewritten after every generation\n"
-            "  --base BASE.ini     gait file for every other parameter; its gene values\n"
-            "                      also seed one candidate of the first generation\n"
-            "  --seed N            random seed, 0..2^64-1 (default 1)\n"
-            "  --threads N         evaluations run in parallel (default: all cores); the\n"
-            "                      result does not depend on N\n"
-            "  --population P      candidates per generation, 4..100000 (default 32)\n"
-            "  --generations G     generations, the first (random) one included\n"
-            "                      (default 30)\n"
-            "  --eval-time S       simulated seconds per candidate, (0, 10000] (default 10)\n"
-            "  --steady W          add W D to the fitness sum (default 0: no such term),\n"
-            "                      D below\n"
-            "  --touchdown W       add W G to the fitness sum (default 0: no such term),\n"
-            "                      G below\n"
-            "  --gene S.K=MIN:MAX  search this gait-file key (a real number) within\n"
-            "                      [MIN, MAX]; repeatable; replaces the range of a default\n"
-            "                      gene of the same key (`horse params` lists the keys)\n"
-            "  --set S.K=V         override one key of the base (a fixed parameter, not a\n"
-            "                      gene); repeatable, applied in order after BASE.ini\n"
-            "  --resume            continue from GAIT.ini.ckpt up to G generations; refused\n"
-            "                      if it was made with another seed, speed, population,\n"
-            "                      eval time, steadiness or touchdown weight, gene set or base\n"
-            "                      (the base with its --set overrides)\n"
-            "  --quiet             no progress and no summary line\n"
-            "  -h, --help          this text\n"
-            "\n"
-            "Default genes (the paper's six per-speed unknowns):\n"
-            "  gait.hind1_angle, hind2_angle, fore1_angle, fore2_angle   [-0.3, 0.9] rad\n"
-            "  gait.v_target_hind   [U - 0.5, U + 2.5] m/s\n"
-            "  gait.v_target_fore   [U - 2.0, U + 0.5] m/s   (both clipped to [0, 20])\n"
-            "\n"
-            "Fitness of a candidate, run for S seconds (stopped at a fall), sampled every\n"
-            "4 ms:\n"
-            "  fitness = (C + T / S + M + W D + W G) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
-            "  C  clean strides (each limb one touchdown, from retraction, in gallop\n"
-            "     order) that start at t >= 2 s\n"
-            "  T  time survived (S if it did not fall)\n"
-            "  M  min(1, m / 20 ms), m the smallest retraction margin (retraction\n"
-            "     start to touchdown, over limbs and the strides after 2 s; 0 if one\n"
-            "     of them is not clean)\n"
-            "  D  1 / (1 + d / 5 ms), d the standard deviation of the durations of\n"
-            "     the strides that start in the second half of the run (0 if it has\n"
-            "     fewer than 4): a gallop whose strides alternate long and short, as\n"
-            "     around an unstable cycle (docs/orbit.md), scores less than a steady one\n"
-            "  G  c / (1 + u / 1 m/s + s / 1 cm), u the largest over the limbs of the\n"
-            "     mean foot speed along the ground at the touchdowns after 2 s (0 if a\n"
-            "     limb has none), s the largest slip of a stance after 2 s (0 on the\n"
-            "     no-slip ground), c the clean share of the strides after 2 s: the\n"
-            "     paper's feet meet the ground at its speed, in a clean gallop\n"
-            "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
-            "     whole run if it ended before 2.5 s)\n"
-            "A clean stride is worth 1, a run without a fall 1 and a 20 ms margin 1 (it\n"
-            "ranks the gaits that are all clean, away from touchdown-before-retraction\n"
-            "races that numerical error decides); a speed error beyond\n"
-            "2 %% scales the sum down (12 %%: by half). It is a factor, not a subtracted\n"
-            "penalty, so that a candidate gains nothing by falling before its speed has\n"
-            "drifted. With S <= 2 only survival and speed count.\n"
-            "\n"
-            "GA: generation 1 is uniform in the ranges (candidate 1 is the base's genes,\n"
-            "clipped, its target velocities shifted by U - base speed); then the 2 best are\n"
-            "kept unchanged (not re-run), the others are bred by tournament selection (3),\n"
-            "blend crossover BLX-0.5 (rate 0.9) and Gaussian mutation (rate 0.2 a gene,\n"
-            "sigma 5 %% of its range), clipped to the ranges. The random stream of each\n"
-            "generation is derived from (seed, generation) only.\n"
-            "\n"
-            "Output: GAIT.ini holds the best candidate of the last generation, with\n"
-            "comments: the command line, a command that reproduces it, seed, fitness and\n"
-            "its terms, and the paper's stability test (stability_assess, alpha 0.05) over\n"
-            "20 strides after a 5 s transient of a longer run at the base's sampling.\n"
-            "Progress (generation, best fitness, evaluations/s, time left) goes to stderr\n"
-            "when it is a terminal; one summary line goes to stdout at the end.\n"
-            "\n"
-            "exit status: 0 done, 2 bad input (options, gene, base file, checkpoint that\n"
-            "does not match), 1 failure (I/O), 130 interrupted by SIGINT (143 SIGTERM):\n"
-            "the last checkpoint is kept; rerun the same command with --resume.\n");
-}
 
 /* ------------------------------------------------------------ signals */
 
@@ -930,34 +838,143 @@ bad:
 typedef struct search_args {
     const char *out, *base;
     double speed;
+    const char *seed_text;      /* NULL: seed 1 */
     uint64_t seed;
     int threads, population, generations;
     double eval_time, steady, touchdown;
-    const char *genes[MAX_GENES];
-    int n_genes;
+    opt_list genes;
     const char *sets[CLI_MAX_SETS];
     int n_sets;
     int resume, quiet, help;
 } search_args;
 
-static int bad_usage(const char *fmt, const char *what)
+#define ARG(field) offsetof(search_args, field)
+
+static const opt search_opts[] = {
+    { "--speed", OPT_NUMBER, ARG(speed), 0, 20, 1, "U", "a speed", "m/s",
+      "target speed, m/s, (0, 20] (required)" },
+    { "--out", OPT_STRING, ARG(out), 0, 0, 0, "GAIT.ini", "a file name", NULL,
+      "the best gait goes here (required); the checkpoint is\n"
+      "GAIT.ini.ckpt, rewritten after every generation" },
+    { "--base", OPT_STRING, ARG(base), 0, 0, 0, "BASE.ini", "a file name", NULL,
+      "gait file for every other parameter; its gene values\n"
+      "also seed one candidate of the first generation" },
+    /* A uint64_t: read in parse_args. */
+    { "--seed", OPT_STRING, ARG(seed_text), 0, 0, 0, "N", NULL, NULL,
+      "random seed, 0..2^64-1 (default 1)" },
+    { "--threads", OPT_INTEGER, ARG(threads), 1, MAX_THREADS, 0, "N", "a count", NULL,
+      "evaluations run in parallel (default: all cores); the\n"
+      "result does not depend on N" },
+    { "--population", OPT_INTEGER, ARG(population), 4, MAX_POPULATION, 0, "P", "a count", NULL,
+      "candidates per generation, 4..100000 (default 32)" },
+    { "--generations", OPT_INTEGER, ARG(generations), 1, 1000000, 0, "G", "a count", NULL,
+      "generations, the first (random) one included\n"
+      "(default 30)" },
+    { "--eval-time", OPT_NUMBER, ARG(eval_time), 0, 1e4, 1, "S", "a time", "s",
+      "simulated seconds per candidate, (0, 10000] (default 10)" },
+    { "--steady", OPT_NUMBER, ARG(steady), 0, 1e4, 0, "W", "a weight", NULL,
+      "add W D to the fitness sum (default 0: no such term),\n"
+      "D below" },
+    { "--touchdown", OPT_NUMBER, ARG(touchdown), 0, 1e4, 0, "W", "a weight", NULL,
+      "add W G to the fitness sum (default 0: no such term),\n"
+      "G below" },
+    { "--gene", OPT_LIST, ARG(genes), 0, MAX_GENES, 0, "S.K=MIN:MAX", "section.key=min:max", NULL,
+      "search this gait-file key (a real number) within\n"
+      "[MIN, MAX]; repeatable; replaces the range of a default\n"
+      "gene of the same key (`horse params` lists the keys)" },
+    { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
+      "override one key of the base (a fixed parameter, not a\n"
+      "gene); repeatable, applied in order after BASE.ini" },
+    { "--resume", OPT_FLAG, ARG(resume), 0, 0, 0, NULL, NULL, NULL,
+      "continue from GAIT.ini.ckpt up to G generations; refused\n"
+      "if it was made with another seed, speed, population,\n"
+      "eval time, steadiness or touchdown weight, gene set or base\n"
+      "(the base with its --set overrides)" },
+    { "--quiet", OPT_FLAG, ARG(quiet), 0, 0, 0, NULL, NULL, NULL,
+      "no progress and no summary line" },
+    { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
+};
+
+_Static_assert(MAX_GENES <= OPT_LIST_MAX, "--gene values fit an opt_list");
+
+static void search_epilog(FILE *f)
 {
-    fprintf(stderr, "horse search: ");
-    fprintf(stderr, fmt, what);
-    fprintf(stderr, "\n\n");
-    usage_search(stderr);
-    return HORSE_EXIT_BAD_INPUT;
+    fprintf(f,
+            "\n"
+            "Default genes (the paper's six per-speed unknowns):\n"
+            "  gait.hind1_angle, hind2_angle, fore1_angle, fore2_angle   [-0.3, 0.9] rad\n"
+            "  gait.v_target_hind   [U - 0.5, U + 2.5] m/s\n"
+            "  gait.v_target_fore   [U - 2.0, U + 0.5] m/s   (both clipped to [0, 20])\n"
+            "\n"
+            "Fitness of a candidate, run for S seconds (stopped at a fall), sampled every\n"
+            "4 ms:\n"
+            "  fitness = (C + T / S + M + W D + W G) / (1 + 10 * max(0, |v - U| / U - 0.02))\n"
+            "  C  clean strides (each limb one touchdown, from retraction, in gallop\n"
+            "     order) that start at t >= 2 s\n"
+            "  T  time survived (S if it did not fall)\n"
+            "  M  min(1, m / 20 ms), m the smallest retraction margin (retraction\n"
+            "     start to touchdown, over limbs and the strides after 2 s; 0 if one\n"
+            "     of them is not clean)\n"
+            "  D  1 / (1 + d / 5 ms), d the standard deviation of the durations of\n"
+            "     the strides that start in the second half of the run (0 if it has\n"
+            "     fewer than 4): a gallop whose strides alternate long and short, as\n"
+            "     around an unstable cycle (docs/orbit.md), scores less than a steady one\n"
+            "  G  c / (1 + u / 1 m/s + s / 1 cm), u the largest over the limbs of the\n"
+            "     mean foot speed along the ground at the touchdowns after 2 s (0 if a\n"
+            "     limb has none), s the largest slip of a stance after 2 s (0 on the\n"
+            "     no-slip ground), c the clean share of the strides after 2 s: the\n"
+            "     paper's feet meet the ground at its speed, in a clean gallop\n"
+            "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
+            "     whole run if it ended before 2.5 s)\n"
+            "A clean stride is worth 1, a run without a fall 1 and a 20 ms margin 1 (it\n"
+            "ranks the gaits that are all clean, away from touchdown-before-retraction\n"
+            "races that numerical error decides); a speed error beyond\n"
+            "2 %% scales the sum down (12 %%: by half). It is a factor, not a subtracted\n"
+            "penalty, so that a candidate gains nothing by falling before its speed has\n"
+            "drifted. With S <= 2 only survival and speed count.\n"
+            "\n"
+            "GA: generation 1 is uniform in the ranges (candidate 1 is the base's genes,\n"
+            "clipped, its target velocities shifted by U - base speed); then the 2 best are\n"
+            "kept unchanged (not re-run), the others are bred by tournament selection (3),\n"
+            "blend crossover BLX-0.5 (rate 0.9) and Gaussian mutation (rate 0.2 a gene,\n"
+            "sigma 5 %% of its range), clipped to the ranges. The random stream of each\n"
+            "generation is derived from (seed, generation) only.\n"
+            "\n"
+            "Output: GAIT.ini holds the best candidate of the last generation, with\n"
+            "comments: the command line, a command that reproduces it, seed, fitness and\n"
+            "its terms, and the paper's stability test (stability_assess, alpha 0.05) over\n"
+            "20 strides after a 5 s transient of a longer run at the base's sampling.\n"
+            "Progress (generation, best fitness, evaluations/s, time left) goes to stderr\n"
+            "when it is a terminal; one summary line goes to stdout at the end.\n"
+            "\n"
+            "exit status: 0 done, 2 bad input (options, gene, base file, checkpoint that\n"
+            "does not match), 1 failure (I/O), 130 interrupted by SIGINT (143 SIGTERM):\n"
+            "the last checkpoint is kept; rerun the same command with --resume.\n");
 }
 
-static int int_in(const char *s, long lo, long hi, int *out)
+static const opt_command search_command = {
+    "search",
+    "usage: horse search --speed U --out GAIT.ini [--base BASE.ini] [--seed N]\n"
+    "                    [--threads N] [--population P] [--generations G]\n"
+    "                    [--eval-time S] [--steady W] [--touchdown W]\n"
+    "                    [--gene section.key=min:max]...\n"
+    "                    [--set section.key=value]...\n"
+    "                    [--resume] [--quiet]\n"
+    "\n"
+    "Search the gait parameters for a clean gallop at U m/s with a genetic\n"
+    "algorithm, as the paper does at each speed (section 2.4.3), and write the\n"
+    "best candidate as a gait file. Every parameter that is not a gene comes from\n"
+    "BASE.ini (default: the model's defaults); gait.speed is set to U.\n"
+    "\n",
+    NULL,
+    NULL, search_epilog,
+    search_opts, sizeof search_opts / sizeof search_opts[0],
+    0, 0, NULL, ARG(sets), ARG(n_sets), 0,
+};
+
+void usage_search(FILE *f)
 {
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || errno == ERANGE || v < lo || v > hi)
-        return 0;
-    *out = (int)v;
-    return 1;
+    opt_usage(&search_command, f);
 }
 
 static int parse_args(int argc, char **argv, search_args *a)
@@ -967,92 +984,27 @@ static int parse_args(int argc, char **argv, search_args *a)
     a->population = 32;
     a->generations = 30;
     a->eval_time = 10.0;
-    int have_speed = 0;
-
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i], *v = NULL;
-        int missing = 0;
-        const char *problem = NULL;
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            a->help = 1;
-        } else if (strcmp(arg, "--resume") == 0) {
-            a->resume = 1;
-        } else if (strcmp(arg, "--quiet") == 0) {
-            a->quiet = 1;
-        } else if (cli_option_value(argc, argv, &i, "--speed", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!cli_positive(v, 20, &a->speed))
-                return bad_usage("--speed: '%s' is not a speed in (0, 20] m/s", v);
-            have_speed = 1;
-        } else if (cli_option_value(argc, argv, &i, "--out", &v, &missing)) {
-            if (missing || !v[0])
-                return bad_usage("%s needs a file name", arg);
-            a->out = v;
-        } else if (cli_option_value(argc, argv, &i, "--base", &v, &missing)) {
-            if (missing || !v[0])
-                return bad_usage("%s needs a file name", arg);
-            a->base = v;
-        } else if (cli_option_value(argc, argv, &i, "--seed", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            char *end;
-            errno = 0;
-            unsigned long long s = strtoull(v, &end, 10);
-            if (end == v || *end != '\0' || errno == ERANGE || v[0] == '-' || v[0] == '+' ||
-                v[0] == ' ')
-                return bad_usage("--seed: '%s' is not a whole number in [0, 2^64-1]", v);
-            a->seed = s;
-        } else if (cli_option_value(argc, argv, &i, "--threads", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!int_in(v, 1, MAX_THREADS, &a->threads))
-                return bad_usage("--threads: '%s' is not a count in [1, 1024]", v);
-        } else if (cli_option_value(argc, argv, &i, "--population", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!int_in(v, 4, MAX_POPULATION, &a->population))
-                return bad_usage("--population: '%s' is not a count in [4, 100000]", v);
-        } else if (cli_option_value(argc, argv, &i, "--generations", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!int_in(v, 1, 1000000, &a->generations))
-                return bad_usage("--generations: '%s' is not a count in [1, 1000000]", v);
-        } else if (cli_option_value(argc, argv, &i, "--eval-time", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!cli_positive(v, 1e4, &a->eval_time))
-                return bad_usage("--eval-time: '%s' is not a time in (0, 10000] s", v);
-        } else if (cli_set_option(argc, argv, &i, a->sets, &a->n_sets, &problem)) {
-            if (problem)
-                return bad_usage("%s", problem);
-        } else if (cli_option_value(argc, argv, &i, "--steady", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!cli_number(v, 0, 1e4, &a->steady))
-                return bad_usage("--steady: '%s' is not a weight in [0, 10000]", v);
-        } else if (cli_option_value(argc, argv, &i, "--touchdown", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs a value", arg);
-            if (!cli_number(v, 0, 1e4, &a->touchdown))
-                return bad_usage("--touchdown: '%s' is not a weight in [0, 10000]", v);
-        } else if (cli_option_value(argc, argv, &i, "--gene", &v, &missing)) {
-            if (missing)
-                return bad_usage("%s needs section.key=min:max", arg);
-            if (a->n_genes == MAX_GENES)
-                return bad_usage("more than %s --gene options", "32");
-            a->genes[a->n_genes++] = v;
-        } else {
-            return bad_usage(arg[0] == '-' ? "unknown option '%s'" : "unexpected argument '%s'",
-                             arg);
-        }
+    int n_positional;
+    int rc = opt_parse(&search_command, a, argc, argv, &n_positional);
+    if (rc)
+        return rc;
+    if (a->seed_text) {
+        const char *v = a->seed_text;
+        char *end;
+        errno = 0;
+        unsigned long long s = strtoull(v, &end, 10);
+        if (end == v || *end != '\0' || errno == ERANGE || v[0] == '-' || v[0] == '+' ||
+            v[0] == ' ')
+            return opt_bad_usage(&search_command,
+                                 "--seed: '%s' is not a whole number in [0, 2^64-1]", v);
+        a->seed = s;
     }
     if (a->help)
         return HORSE_EXIT_OK;
-    if (!have_speed)
-        return bad_usage("%s", "--speed is required");
+    if (a->speed == 0)
+        return opt_bad_usage(&search_command, "%s", "--speed is required");
     if (!a->out)
-        return bad_usage("%s", "--out is required");
+        return opt_bad_usage(&search_command, "%s", "--out is required");
     return HORSE_EXIT_OK;
 }
 
@@ -1515,8 +1467,8 @@ int cmd_search(int argc, char **argv)
         return HORSE_EXIT_FAILURE;
     }
     int seen_user[MAX_GENES] = { 0 };
-    for (int i = 0; i < a.n_genes; i++)
-        if (parse_gene(&s, a.genes[i], seen_user, err, sizeof err) != 0) {
+    for (int i = 0; i < a.genes.n; i++)
+        if (parse_gene(&s, a.genes.item[i], seen_user, err, sizeof err) != 0) {
             fprintf(stderr, "horse search: %s\n", err);
             return HORSE_EXIT_BAD_INPUT;
         }

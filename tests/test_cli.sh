@@ -158,6 +158,48 @@ run 2 "check: two gait files" -- check "$example" "$example"
 contains "$work/err" "one gait file only" "check: one gait file only"
 if ls "$work"/o.csv* >/dev/null 2>&1; then fail "a bad command line wrote output"; else pass; fi
 
+# search, disturb, precision and bench: exit 2, the option named, nothing written
+# bad CASE-NAME OPTION OUTPUT -- ARGS...: OPTION in stderr and no OUTPUT* afterwards
+bad() {
+    local what=$1 option=$2 output=$3
+    shift 3
+    run 2 "$what" "$@"
+    contains "$work/err" "$option" "$what: the option is named"
+    if ls "$output"* >/dev/null 2>&1; then fail "$what: wrote $(basename "$output")"; else pass; fi
+}
+s_args=(search --speed 6.8 --eval-time 1 --population 4 --generations 1 --out "$work/s.ini")
+bad "search: unknown option" "--frobnicate" "$work/s.ini" -- "${s_args[@]}" --frobnicate
+contains "$work/err" "unknown option '--frobnicate'" "search: the table's wording"
+bad "search: a missing value" "--threads needs a value" "$work/s.ini" -- "${s_args[@]}" --threads
+bad "search: out of range" "--population: '3' is not a count in [4, 1e5]" "$work/s.ini" -- \
+    "${s_args[@]}" --population 3
+bad "search: a malformed number" "--speed: 'fast' is not a speed in (0, 20] m/s" "$work/s.ini" -- \
+    "${s_args[@]}" --speed fast
+bad "search: a bad seed" "--seed: '-1' is not a whole number" "$work/s.ini" -- "${s_args[@]}" --seed -1
+bad "search: --gene without a value" "--gene needs section.key=min:max" "$work/s.ini" -- \
+    "${s_args[@]}" --gene
+d_args=(disturb "$example" --out "$work/d")
+bad "disturb: unknown option" "--frobnicate" "$work/d" -- "${d_args[@]}" --frobnicate
+bad "disturb: a missing value" "--cut-time needs a value" "$work/d" -- "${d_args[@]}" --cut-time
+bad "disturb: out of range" "--window: '2' is not a whole number in [3, 200]" "$work/d" -- \
+    "${d_args[@]}" --window 2
+bad "disturb: a malformed number" "--k-after: '1x' is not a stiffness" "$work/d" -- \
+    "${d_args[@]}" --k-after 1x
+p_args=(precision "$example" --out "$work/p" --steps none --integrators merson --accuracies 1e-3)
+bad "precision: unknown option" "--frobnicate" "$work/p" -- "${p_args[@]}" --frobnicate
+bad "precision: a missing value" "--reference needs a value" "$work/p" -- "${p_args[@]}" --reference
+bad "precision: out of range" "--reference: '0.1' is not an accuracy in [1e-12, 1e-4]" "$work/p" -- \
+    "${p_args[@]}" --reference 0.1
+bad "precision: a bad list" "--accuracies: '1e-3,x' is not 'none' or a comma-separated list" \
+    "$work/p" -- "${p_args[@]}" --accuracies 1e-3,x
+b_args=(bench "$example" --strides 1 --runs 1 --json-out "$work/b.json")
+bad "bench: unknown option" "--frobnicate" "$work/b.json" -- "${b_args[@]}" --frobnicate
+bad "bench: a missing value" "--runs needs a value" "$work/b.json" -- "${b_args[@]}" --runs
+bad "bench: out of range" "--strides: '0' is not a whole number in [1, 1000]" "$work/b.json" -- \
+    "${b_args[@]}" --strides 0
+bad "bench: a malformed number" "--runs: '2x' is not a whole number in [1, 64]" "$work/b.json" -- \
+    "${b_args[@]}" --runs 2x
+
 # --- the output rate changes nothing but the rows: samples are interpolated
 # between the integrator's own steps, so the 500 Hz record is every other row
 # of the 1 kHz one, and the run's physical summary is the same.
