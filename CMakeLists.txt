@@ -86,6 +86,11 @@ add_library(horse_experiments STATIC
     experiments/bench.c
     experiments/params.c
     experiments/search.c
+    experiments/search_ga.c
+    experiments/search_eval.c
+    experiments/search_genes.c
+    experiments/search_checkpoint.c
+    experiments/search_progress.c
     experiments/strides.c
     experiments/stability.c
     experiments/check.c
