@@ -192,7 +192,7 @@ done
 if [ ${#FRICTION_GAITS[@]} -gt 0 ]; then
     mkdir -p "$DATA/friction/phases" || die "cannot create $DATA/friction"
     add_job "touchdown friction" "$TABLES/table_touchdown_friction.tex" "${FRICTION_GAITS[*]} $HORSE" \
-        "$HORSE touchdown ${FRICTION_GAITS[*]} --csv $TABLES/table_touchdown_friction.csv --tex $TABLES/table_touchdown_friction.tex"
+        "$HORSE touchdown ${FRICTION_GAITS[*]} --csv $TABLES/table_touchdown_friction.csv --tex $TABLES/table_touchdown_friction.tex --tex-label touchdown-friction"
     for g in "${FRICTION_GAITS[@]}"; do
         s=$(stem "$g")
         add_job "phases friction $s" "$DATA/friction/phases/$s/phases_cycles.csv" "$g $HORSE" \

@@ -19,7 +19,7 @@
 typedef struct touchdown_args {
     const char *gaits[MAX_GAITS];
     int n_gaits;
-    const char *csv, *tex;
+    const char *csv, *tex, *label;
     const char *sets[CLI_MAX_SETS];
     int n_sets;
     double t_end, after, rate;
@@ -37,6 +37,8 @@ static const opt touchdown_opts[] = {
       "one row per gait and limb (temporary file, renamed)" },
     { "--tex", OPT_STRING, ARG(tex), 0, 0, 0, "OUT.tex", "a file name", NULL,
       "the means as a LaTeX table (booktabs) for the report" },
+    { "--tex-label", OPT_STRING, ARG(label), 0, 0, 0, "KEY", "a LaTeX label", NULL,
+      "the table's \\label is tab:KEY (default touchdown)" },
     { "--rate", OPT_NUMBER, ARG(rate), 10, 1e6, 0, "HZ", "a rate", "Hz",
       "samples per second (default 1000)" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
@@ -50,8 +52,8 @@ static void touchdown_synopsis(FILE *f)
 {
     fprintf(f,
             "usage: horse touchdown GAIT.ini... [--time S] [--after S] [--csv OUT.csv]\n"
-            "                       [--tex OUT.tex] [--rate HZ] [--set section.key=value]...\n"
-            "                       [--json]\n"
+            "                       [--tex OUT.tex] [--tex-label KEY] [--rate HZ]\n"
+            "                       [--set section.key=value]... [--json]\n"
             "\n"
             "The paper has every limb retract before its foot lands, so that the foot\n"
             "meets the ground at zero relative velocity. One run per gait; every stance\n"
@@ -148,6 +150,7 @@ static const contact_stat *stat_of(const contact_limb_summary *s, size_t j)
 typedef struct gait_result {
     char gait[256];
     double speed, mean_speed, body_weight;
+    double mu;                  /* ground.mu of the run (0: the no-slip ground) */
     contact_limb_summary limb[LIMB_COUNT];
 } gait_result;
 
@@ -193,6 +196,7 @@ static int measure(const touchdown_args *a, const char *gait, gait_result *out, 
     memset(out, 0, sizeof *out);
     cli_gait_stem(gait, out->gait, sizeof out->gait);
     out->speed = cfg.gait.speed;
+    out->mu = cfg.ground.mu;
     out->body_weight = mass.total_mass * cfg.body.gravity;
     run_ctx c;
     memset(&c, 0, sizeof c);
@@ -264,36 +268,49 @@ static void write_csv(FILE *f, const gait_result *r, int n)
 static void write_tex(FILE *f, const touchdown_args *a, const gait_result *r, int n)
 {
     fputs("% needs \\usepackage{booktabs}\n"
-          "\\begin{table}[htbp]\n\\centering\n\\small\n\\begin{tabular}{rlrrrrrrrrr}\n"
+          "\\begin{table}[htbp]\n\\centering\n\\small\n\\begin{tabular}{rlrrrrrrrrrr}\n"
           "\\toprule\n"
           "$U$ (m/s) & limb & $v_x$ (m/s) & $v_z$ (m/s) & lead (ms) & $F_z^{td}$ & impact & "
-          "stance & $\\mu$ & $\\mu_{max}$ & $|I_x|/I_z$ \\\\\n\\midrule\n",
+          "stance & $\\mu$ & $\\mu_{max}$ & $|I_x|/I_z$ & slip (mm) \\\\\n\\midrule\n",
           f);
     for (int g = 0; g < n; g++) {
         for (int i = 0; i < LIMB_COUNT; i++) {
             const contact_limb_summary *s = &r[g].limb[i];
             if (i == 0)
                 fprintf(f, "%.1f", r[g].speed);
-            fprintf(f, " & %s & %.2f & %.2f & %.1f & %.2f & %.2f & %.2f & %.2f & %.2f & %.3f \\\\\n",
+            fprintf(f, " & %s & %.2f & %.2f & %.1f & %.2f & %.2f & %.2f & %.2f & %.2f & %.3f & %.1f \\\\\n",
                     limb_name[i], s->td_vx.mean, s->td_vz.mean, 1e3 * s->retract_lead.mean,
                     s->touchdown_fz_bw.mean, s->impact_fz_bw.mean, s->stance_fz_bw.mean,
-                    s->friction.mean, s->friction.max, s->impulse_ratio.mean);
+                    s->friction.mean, s->friction.max, s->impulse_ratio.mean, 1e3 * s->slip.max);
         }
         if (g + 1 < n)
             fputs("\\addlinespace\n", f);
     }
+    /* The ground: one mu for every row, or "as in each gait file". */
+    double mu = n > 0 ? r[0].mu : 0.0;
+    for (int g = 1; g < n; g++)
+        if (r[g].mu != mu)
+            mu = -1.0;
+    char ground[96];
+    if (mu == 0.0)
+        snprintf(ground, sizeof ground, "the no-slip ground");
+    else if (mu > 0.0)
+        snprintf(ground, sizeof ground, "ground with friction, $\\mu$ = %g", mu);
+    else
+        snprintf(ground, sizeof ground, "the ground of each gait file");
     fprintf(f,
             "\\bottomrule\n\\end{tabular}\n\\caption{How the feet meet the ground "
-            "(\\texttt{horse touchdown}): means over the stances beginning after %g s of a "
+            "(\\texttt{horse touchdown}, %s): means over the stances beginning after %g s of a "
             "%g s run. $v_x$, $v_z$: the foot's velocity at touchdown (the paper: zero); "
             "lead: from the start of retraction to touchdown; forces in body weights: "
             "$F_z^{td}$ at the instant of touchdown ($c_z |v_z|$), impact: the largest sampled "
             "$F_z$ (%g Hz) in the first %g\\,\\%% of the stance, stance: in the rest; "
             "$\\mu$: the largest $|F_x|/F_z$ while $F_z > %g$\\,\\%% of body weight (mean and "
-            "largest over the stances); $|I_x|/I_z$: the ratio of the impulses of a stance.}\n"
-            "\\label{tab:touchdown}\n\\end{table}\n",
-            a->after, a->t_end, a->rate, 100 * CONTACT_IMPACT_FRACTION,
-            100 * CONTACT_LOAD_FRACTION);
+            "largest over the stances); $|I_x|/I_z$: the ratio of the impulses of a stance; "
+            "slip: the largest slide of a foot in a stance.}\n"
+            "\\label{tab:%s}\n\\end{table}\n",
+            ground, a->after, a->t_end, a->rate, 100 * CONTACT_IMPACT_FRACTION,
+            100 * CONTACT_LOAD_FRACTION, a->label ? a->label : "touchdown");
 }
 
 static void print_json(FILE *f, const touchdown_args *a, const gait_result *r, int n)
