@@ -47,6 +47,30 @@ mkdir -p "$B"
     ms=${MISSING_SPEEDS:-none}
     echo "\\newcommand{\\MissingSpeeds}{${ms// /, }}"
     echo "\\newcommand{\\GaitNote}{${GAIT_NOTE:-}}"
+    # The friction table (experiments/gaits/friction, make gaits-friction): which speeds
+    # it holds and how its feet land (horse touchdown --csv, written by make figures);
+    # while it holds none, the best candidate of its searches (search/gallop-U.ini).
+    fdir=${FRICTION_DIR:-experiments/gaits/friction}
+    ftab=$OUT/tables/table_touchdown_friction.csv
+    fnote=""
+    [ -f "$ftab" ] && fnote=$(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { u = $(c["speed_m_s"]); if (!(u in seen)) { seen[u] = 1; us = us (us ? ", " : "") u }
+          v = $(c["td_vx_m_s_mean"]); if (v < 0) v = -v; if (n == 0 || v > vmax) vmax = v
+          sl = $(c["slip_m_max"]); if (n == 0 || sl > smax) smax = sl; n++ }
+        END { if (n) printf "The friction table holds gaits at %s\\,m/s (Table~\\ref{tab:touchdown-friction}): their feet land at most %.2f\\,m/s along the ground (the largest mean over a limb'"'"'s stances) and slide at most %.1f\\,mm in a stance.", us, vmax, 1000 * smax }' "$ftab")
+    if [ -z "$fnote" ]; then
+        fnote=$(for f in "$fdir"/search/gallop-*.ini; do [ -f "$f" ] && awk -v f="${f##*/}" '
+            /worst limb.s mean foot/ { getline l; if (match(l, /[0-9.]+ m\/s/)) v = substr(l, RSTART, RLENGTH - 4)
+                                       getline l2; if (match(l "" l2, /stance [0-9.]+ mm/)) s = substr(l "" l2, RSTART + 7, RLENGTH - 10) }
+            /^speed = / { u = $3 }
+            END { if (v != "") printf "%s m/s: %s m/s, %s mm; ", u, v, s }' "$f" || true; done)
+        if [ -n "$fnote" ]; then
+            fnote="No gait has passed these criteria yet. The best candidates of the searches so far (worst limb's mean foot speed along the ground at touchdown, largest slip of a stance, as each search scored them): ${fnote%; }."
+        else
+            fnote="No gait has passed these criteria yet."
+        fi
+    fi
+    echo "\\newcommand{\\FrictionTableNote}{$fnote}"
     # The largest Floquet multiplier modulus of each gait (tests/reference/results.csv,
     # make reference; horse orbit), "--" where no period-1 orbit was found.
     ref=tests/reference/results.csv
