@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -30,6 +31,7 @@
 #define SECTION_DIM 26           /* the packed state on the section: 12 q, 13 u, hind1's clock */
 #define RETRIES 3                /* halvings of the step before the branch counts as ended */
 #define ENDED_MARK "# the branch ended"
+#define BRANCH_FD_STEP 1e-5      /* the FD step in state and time of the branch's Jacobians */
 
 
 /* ------------------------------------------------------------ options */
@@ -37,8 +39,8 @@
 typedef struct cont_args {
     const char *gaits[MAX_GAITS];
     int n_gaits;
-    const char *out;
-    double from, to, step, accuracy, transient;
+    const char *out, *verify, *verify_points;
+    double from, to, step, accuracy, transient, tolerance;
     int from_set, to_set, points, segments, max_iter, resume, verbose, help;
 } cont_args;
 
@@ -70,7 +72,16 @@ static const opt continue_opts[] = {
       "Newton steps a point, 1..100 (default 12; near a kink of\n"
       "the family the chord steps converge only linearly)" },
     { "--resume", OPT_FLAG, ARG(resume), 0, 0, 0, NULL, NULL, NULL,
-      "continue the branch in --out from its last two points" },
+      "continue the branch in --out from its last two points\n"
+      "(with --verify: skip the points --out already has)" },
+    { "--verify", OPT_STRING, ARG(verify), 0, 0, 0, "BRANCH", "a file name", NULL,
+      "re-evaluate the multipliers of BRANCH's points (no\n"
+      "Newton) at four settings into --out (see below)" },
+    { "--verify-points", OPT_STRING, ARG(verify_points), 0, 0, 0, "I,J,...", "a list of points",
+      NULL, "with --verify: only these points (default all)" },
+    { "--tolerance", OPT_NUMBER, ARG(tolerance), 0, 1, 1, "D", "a number", NULL,
+      "with --verify: the largest spread of max |multiplier|\n"
+      "that agrees (default 0.02)" },
     { "--verbose", OPT_FLAG, ARG(verbose), 0, 0, 0, NULL, NULL, NULL,
       "Newton progress on stderr" },
     { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
@@ -81,6 +92,9 @@ static const opt_command continue_command = {
     "usage: horse continue GAIT.ini GAIT.ini... --out BRANCH.csv [--from U] [--to U]\n"
     "                      [--step DS] [--points N] [--segments N] [--accuracy A]\n"
     "                      [--transient S] [--max-iter N] [--resume] [--verbose]\n"
+    "       horse continue GAIT.ini GAIT.ini... --verify BRANCH.csv --out VERIFIED.csv\n"
+    "                      [--verify-points I,J,...] [--tolerance D] [--accuracy A]\n"
+    "                      [--segments N] [--transient S] [--resume]\n"
     "\n"
     "Follow the gallop's period-1 limit cycle across speed by pseudo-arclength\n"
     "continuation (docs/orbit.md). The family is the gait files given: they must\n"
@@ -101,6 +115,16 @@ static const opt_command continue_command = {
     "largest non-trivial multiplier (modulus, re, im), the residual, and the\n"
     "section state x0_1..x0_26 (what --resume restarts from). Rewritten after\n"
     "every point (temporary file, then rename).\n"
+    "\n"
+    "--verify BRANCH.csv: for each point of BRANCH.csv (the same family, --from\n"
+    "its first point's U), the stride map is rebuilt at its U from its section\n"
+    "state x0 as a continuation step rebuilds it, and the monodromy matrix is\n"
+    "evaluated there, without Newton, at four settings: FD step 1e-5 at accuracy\n"
+    "A (the branch's own setting: the stored value again), 1e-4 and 1e-6 at A,\n"
+    "and 1e-5 at A / 100. VERIFIED.csv has one row a point: the stored and the\n"
+    "four max |multiplier|, their spread (largest minus smallest of the four),\n"
+    "the first one minus the stored one, and agree (1 when both are within D),\n"
+    "with the cost (evaluations, CPU seconds). Rewritten after every point.\n"
     "\n",
     "\n"
     "A progress line per point goes to stderr. An ended branch keeps its reason\n"
@@ -128,6 +152,7 @@ static int parse_args(int argc, char **argv, cont_args *a)
     a->max_iter = 12;
     a->accuracy = 1e-8;
     a->transient = 20.0;
+    a->tolerance = 0.02;
     int rc = opt_parse(&continue_command, a, argc, argv, &a->n_gaits);
     if (rc)
         return rc;
@@ -139,6 +164,8 @@ static int parse_args(int argc, char **argv, cont_args *a)
         return opt_bad_usage(&continue_command, "%s", "at least two gait files make a family");
     if (!a->out)
         return opt_bad_usage(&continue_command, "%s", "--out BRANCH.csv is required");
+    if (!a->verify && a->verify_points)
+        return opt_bad_usage(&continue_command, "%s", "--verify-points needs --verify");
     return HORSE_EXIT_OK;
 }
 
@@ -266,6 +293,18 @@ static void as_z(const branch_point *p, double *z)
     z[SECTION_DIM] = p->u;
 }
 
+/* The largest non-trivial multiplier (im >= 0 of a pair); 0 when none. */
+static void lead_multiplier(const shoot_result *r, double *re, double *im)
+{
+    *re = *im = 0.0;
+    for (int j = 0; j < r->n; j++)
+        if (j != r->trivial) {
+            *re = r->re[j];
+            *im = fabs(r->im[j]);
+            return;
+        }
+}
+
 /* A point's result from the shooting solution. */
 static void fill_point(branch_point *pt, double u, const double *x, double period,
                        const shoot_result *r, horse_sim *sim, const stride_map *m)
@@ -277,13 +316,7 @@ static void fill_point(branch_point *pt, double u, const double *x, double perio
     pt->iterations = r->iterations;
     pt->jacobians = r->jacobians;
     pt->max_modulus = r->max_modulus;
-    pt->lead_re = pt->lead_im = 0.0;
-    for (int j = 0; j < r->n; j++)
-        if (j != r->trivial) {
-            pt->lead_re = r->re[j];
-            pt->lead_im = fabs(r->im[j]);
-            break;
-        }
+    lead_multiplier(r, &pt->lead_re, &pt->lead_im);
     pt->speed = stride_map_mean_speed(m, sim, x, period);
 }
 
@@ -350,18 +383,20 @@ static void read_ended(const char *path, char *why, size_t n)
     fclose(f);
 }
 
-static int read_branch(const cont_args *a, branch_point *pts, int *n)
+/* The points of the branch file path into pts (*n of them, at least least);
+ * messages begin with opt ("--resume"). */
+static int read_branch(const char *path, const char *opt, int least, branch_point *pts, int *n)
 {
     csv_table t;
     char err[512];
-    if (csv_load(a->out, &t, err, sizeof err)) {
-        fprintf(stderr, "horse continue: --resume: %s\n", err);
+    if (csv_load(path, &t, err, sizeof err)) {
+        fprintf(stderr, "horse continue: %s: %s\n", opt, err);
         return HORSE_EXIT_BAD_INPUT;
     }
     int rc = HORSE_EXIT_OK;
-    if (t.n_rows < 2 || t.n_rows > MAX_POINTS) {
-        fprintf(stderr, "horse continue: --resume: %s has %d points (2..%d needed)\n", a->out,
-                t.n_rows, MAX_POINTS);
+    if (t.n_rows < least || t.n_rows > MAX_POINTS) {
+        fprintf(stderr, "horse continue: %s: %s has %d points (%d..%d needed)\n", opt, path,
+                t.n_rows, least, MAX_POINTS);
         rc = HORSE_EXIT_BAD_INPUT;
     }
     for (int k = 0; k < t.n_rows && rc == HORSE_EXIT_OK; k++) {
@@ -383,8 +418,8 @@ static int read_branch(const cont_args *a, branch_point *pts, int *n)
             ok = ok && isfinite(p->x0[i]);
         }
         if (!ok) {
-            fprintf(stderr, "horse continue: --resume: %s, point %d: a missing or non-numeric "
-                            "field (u_m_per_s, period_s or x0_1..x0_%d)\n", a->out, k,
+            fprintf(stderr, "horse continue: %s: %s, point %d: a missing or non-numeric "
+                            "field (u_m_per_s, period_s or x0_1..x0_%d)\n", opt, path, k,
                     SECTION_DIM);
             rc = HORSE_EXIT_BAD_INPUT;
         }
@@ -532,12 +567,384 @@ static int step(branch_run *b, const branch_point *older, const branch_point *pr
     return 0;
 }
 
+/* The shooting simulator at --accuracy and the solver's options. */
+static int make_shooting(branch_run *b)
+{
+    const cont_args *a = b->a;
+    horse_config cfg = stride_map_at_accuracy(&b->fam.cfg[0], a->accuracy);
+    char err[512];
+    b->sim = horse_sim_create(&cfg, err, sizeof err);
+    if (!b->sim) {
+        fprintf(stderr, "horse continue: %s: %s\n", b->fam.path[0], err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    b->ctx.fam = &b->fam;
+    b->ctx.map.cmd = "horse continue";
+    b->ctx.map.sim = b->sim;
+    b->ctx.map.m = a->segments;
+    shoot_default_options(&b->o);
+    b->o.log = a->verbose ? stderr : NULL;
+    b->o.tol = 100 * a->accuracy;
+    b->o.max_iter = a->max_iter;
+    b->o.fd_step = b->o.fd_time = BRANCH_FD_STEP;
+    b->o.stall_ratio = 0.5;
+    b->o.final_jacobian = 1;
+    return HORSE_EXIT_OK;
+}
+
 static void progress(const branch_point *p, int k)
 {
     fprintf(stderr, "horse continue: point %d: U %.4f m/s, speed %.4f m/s, stride %.4f m, "
                     "max |multiplier| %.4f (%+.4f %+.4fi), residual %.1e, %d Newton steps\n",
             k, p->u, p->speed, p->speed * p->period, p->max_modulus, p->lead_re, p->lead_im,
             p->residual, p->iterations);
+}
+
+/* ------------------------------------------------------------ --verify */
+
+/* The four settings of a point's multipliers: the branch's own first. */
+#define VERIFY_SETTINGS 4
+static const struct verify_setting {
+    const char *name;            /* column suffix */
+    double fd;                   /* FD step in state and time */
+    double accuracy_factor;      /* times --accuracy */
+} verify_settings[VERIFY_SETTINGS] = {
+    {"base", BRANCH_FD_STEP, 1.0},
+    {"fd_large", 10 * BRANCH_FD_STEP, 1.0},
+    {"fd_small", 0.1 * BRANCH_FD_STEP, 1.0},
+    {"accurate", BRANCH_FD_STEP, 1e-2},
+};
+
+typedef struct verify_row {
+    int point;
+    double u, speed, stored;     /* the branch file's U, mean speed, max_modulus */
+    double mod[VERIFY_SETTINGS], re[VERIFY_SETTINGS], im[VERIFY_SETTINGS];
+    double residual[VERIFY_SETTINGS]; /* of the rebuilt map's pass, at that accuracy */
+    long evaluations;            /* derivative evaluations of the segment flows, all four */
+    double cpu_s;                /* process CPU seconds, all four */
+    double spread;               /* largest minus smallest of the four moduli */
+    double diff;                 /* base minus stored */
+    int agree;
+} verify_row;
+
+static double cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* "I,J-K,..." into sel[0..n-1] (1: verify). 0, or -1 with a message. */
+static int parse_point_list(const char *list, int n, const char *branch, int *sel)
+{
+    const char *p = list;
+    for (;;) {
+        char *end;
+        errno = 0;
+        long i = strtol(p, &end, 10), j = i;
+        int ok = end != p && errno == 0;
+        if (ok && *end == '-') {
+            const char *q = end + 1;
+            j = strtol(q, &end, 10);
+            ok = end != q && errno == 0 && j >= i;
+        }
+        ok = ok && (*end == ',' || *end == '\0');
+        if (!ok) {
+            fprintf(stderr, "horse continue: --verify-points: '%s' is not a list of point "
+                            "numbers (I,J-K,...)\n", list);
+            return -1;
+        }
+        if (i < 0 || j >= n) {
+            fprintf(stderr, "horse continue: --verify-points: %s has points 0..%d, not %ld\n",
+                    branch, n - 1, i < 0 ? i : j);
+            return -1;
+        }
+        for (long k = i; k <= j; k++)
+            sel[k] = 1;
+        if (*end == '\0')
+            return 0;
+        p = end + 1;
+    }
+}
+
+/* The line that must be the same in a file --resume goes on with. */
+static void verify_settings_line(const cont_args *a, char *buf, size_t n)
+{
+    snprintf(buf, n, "# settings: accuracy %g, segments %d, transient %g s, tolerance %g; "
+                     "FD step in state and time / accuracy: base %g / %g, fd_large %g / %g, "
+                     "fd_small %g / %g, accurate %g / %g",
+             a->accuracy, a->segments, a->transient, a->tolerance,
+             verify_settings[0].fd, a->accuracy * verify_settings[0].accuracy_factor,
+             verify_settings[1].fd, a->accuracy * verify_settings[1].accuracy_factor,
+             verify_settings[2].fd, a->accuracy * verify_settings[2].accuracy_factor,
+             verify_settings[3].fd, a->accuracy * verify_settings[3].accuracy_factor);
+}
+
+static int write_verified(const cont_args *a, const verify_row *rows, const int *done, int n,
+                          int argc, char **argv)
+{
+    out_file o;
+    char err[512], line[512];
+    if (out_file_open(&o, NULL, a->out, err, sizeof err)) {
+        fprintf(stderr, "horse continue: %s\n", err);
+        return HORSE_EXIT_FAILURE;
+    }
+    out_provenance(o.f, argc, argv,
+                   "Floquet multipliers of branch points re-evaluated at four settings, no "
+                   "Newton (docs/orbit.md, \"Are the branch's multipliers numerical?\"); "
+                   "agree = 1 when the four max |multiplier| and base minus the branch's own "
+                   "are within the tolerance");
+    fprintf(o.f, "# branch: %s\n", a->verify);
+    verify_settings_line(a, line, sizeof line);
+    fprintf(o.f, "%s\n# points:", line);
+    for (int k = 0, first = 1; k < n; k++)
+        if (done[k]) {
+            fprintf(o.f, "%s%d", first ? " " : ",", k);
+            first = 0;
+        }
+    fprintf(o.f, "\npoint,u_m_per_s,mean_speed_m_per_s,stored_max_modulus");
+    for (int s = 0; s < VERIFY_SETTINGS; s++)
+        fprintf(o.f, ",max_modulus_%s,lead_re_%s,lead_im_%s,residual_%s",
+                verify_settings[s].name, verify_settings[s].name, verify_settings[s].name,
+                verify_settings[s].name);
+    fprintf(o.f, ",spread,base_minus_stored,agree,evaluations,cpu_s\n");
+    for (int k = 0; k < n; k++) {
+        if (!done[k])
+            continue;
+        const verify_row *r = &rows[k];
+        fprintf(o.f, "%d,%.10g,%.10g,%.8g", r->point, r->u, r->speed, r->stored);
+        for (int s = 0; s < VERIFY_SETTINGS; s++)
+            fprintf(o.f, ",%.8g,%.8g,%.8g,%.3e", r->mod[s], r->re[s], r->im[s], r->residual[s]);
+        fprintf(o.f, ",%.3e,%.3e,%d,%ld,%.1f\n", r->spread, r->diff, r->agree, r->evaluations,
+                r->cpu_s);
+    }
+    if (out_file_commit(&o, err, sizeof err)) {
+        fprintf(stderr, "horse continue: %s\n", err);
+        return HORSE_EXIT_FAILURE;
+    }
+    return HORSE_EXIT_OK;
+}
+
+/* The rows --out already has (--resume), into rows and done. */
+static int read_verified(const cont_args *a, int n, verify_row *rows, int *done)
+{
+    char err[512], want[512], line[1024];
+    verify_settings_line(a, want, sizeof want);
+    FILE *f = fopen(a->out, "r");
+    if (!f)
+        return HORSE_EXIT_OK;    /* nothing yet */
+    int same = 0;
+    while (fgets(line, sizeof line, f))
+        if (strncmp(line, "# settings:", 11) == 0) {
+            line[strcspn(line, "\n")] = '\0';
+            same = strcmp(line, want) == 0;
+        }
+    fclose(f);
+    if (!same) {
+        fprintf(stderr, "horse continue: --resume: %s was made with other settings than\n"
+                        "  %s\n  (or is no --verify output)\n", a->out, want);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    csv_table t;
+    if (csv_load(a->out, &t, err, sizeof err)) {
+        fprintf(stderr, "horse continue: --resume: %s\n", err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    int rc = HORSE_EXIT_OK;
+    for (int i = 0; i < t.n_rows && rc == HORSE_EXIT_OK; i++) {
+        double k = csv_number(&t, i, "point");
+        if (!(k >= 0 && k < n && k == floor(k))) {
+            fprintf(stderr, "horse continue: --resume: %s, row %d: point is not one of the "
+                            "branch's 0..%d\n", a->out, i + 1, n - 1);
+            rc = HORSE_EXIT_BAD_INPUT;
+            break;
+        }
+        verify_row *r = &rows[(int)k];
+        r->point = (int)k;
+        r->u = csv_number(&t, i, "u_m_per_s");
+        r->speed = csv_number(&t, i, "mean_speed_m_per_s");
+        r->stored = csv_number(&t, i, "stored_max_modulus");
+        for (int s = 0; s < VERIFY_SETTINGS; s++) {
+            char name[64];
+            const char *sn = verify_settings[s].name;
+            snprintf(name, sizeof name, "max_modulus_%s", sn);
+            r->mod[s] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "lead_re_%s", sn);
+            r->re[s] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "lead_im_%s", sn);
+            r->im[s] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "residual_%s", sn);
+            r->residual[s] = csv_number(&t, i, name);
+        }
+        r->spread = csv_number(&t, i, "spread");
+        r->diff = csv_number(&t, i, "base_minus_stored");
+        r->agree = csv_number(&t, i, "agree") == 1;
+        r->evaluations = (long)csv_number(&t, i, "evaluations");
+        r->cpu_s = csv_number(&t, i, "cpu_s");
+        done[(int)k] = 1;
+    }
+    csv_free(&t);
+    return rc;
+}
+
+/* One setting at point p: the map rebuilt at p's U from x0 on sim, the
+ * Jacobian at the rebuilt pass (tolerance infinite: no Newton step), the
+ * multipliers. 0, or non-zero with a message. */
+static int verify_one(branch_run *b, horse_sim *sim, double fd, const branch_point *p,
+                      verify_row *row, int s)
+{
+    b->ctx.map.sim = sim;
+    b->o.fd_step = b->o.fd_time = fd;
+    b->o.tol = INFINITY;
+    double period = p->period;
+    if (remap(b, p->x0, p->u, period) != HORSE_EXIT_OK)
+        return 1;
+    shoot_problem pr = stride_map_problem(&b->ctx.map);
+    shoot_result r;
+    if (shoot_solve(&pr, &b->o, b->J, b->x, &period, &r)) {
+        fprintf(stderr, "horse continue: --verify: point %d: %s\n", row->point, r.message);
+        return 1;
+    }
+    row->mod[s] = r.max_modulus;
+    lead_multiplier(&r, &row->re[s], &row->im[s]);
+    row->residual[s] = fmax(r.residual, r.phase_residual);
+    return 0;
+}
+
+static void verify_point(branch_run *b, horse_sim *const *sims, const branch_point *p, int k,
+                         verify_row *row)
+{
+    const cont_args *a = b->a;
+    row->point = k;
+    row->u = p->u;
+    row->speed = p->speed;
+    row->stored = p->max_modulus;
+    row->evaluations = 0;
+    row->cpu_s = 0.0;
+    double lo = INFINITY, hi = -INFINITY;
+    int ok = 1;
+    for (int s = 0; s < VERIFY_SETTINGS && !interrupt_signal(); s++) {
+        const struct verify_setting *vs = &verify_settings[s];
+        row->mod[s] = row->re[s] = row->im[s] = row->residual[s] = NAN;
+        b->ctx.map.evaluations = 0;
+        double t0 = cpu_seconds();
+        if (verify_one(b, sims[s], vs->fd, p, row, s))
+            ok = 0;
+        double dt = cpu_seconds() - t0;
+        row->evaluations += b->ctx.map.evaluations;
+        row->cpu_s += dt;
+        fprintf(stderr, "horse continue: --verify: point %d (U %.4f m/s), FD %g, accuracy %g: "
+                        "max |multiplier| %.4f (%+.4f %+.4fi); %ld evaluations, %.1f s CPU\n",
+                k, p->u, vs->fd, a->accuracy * vs->accuracy_factor, row->mod[s], row->re[s],
+                row->im[s], b->ctx.map.evaluations, dt);
+        lo = fmin(lo, row->mod[s]);
+        hi = fmax(hi, row->mod[s]);
+    }
+    row->spread = ok ? hi - lo : NAN;
+    row->diff = row->mod[0] - row->stored;
+    row->agree = ok && row->spread <= a->tolerance && fabs(row->diff) <= a->tolerance;
+}
+
+static int verify_branch(const cont_args *a, int argc, char **argv)
+{
+    static branch_run b;
+    static branch_point pts[MAX_POINTS];
+    static verify_row rows[MAX_POINTS];
+    int sel[MAX_POINTS] = {0}, done[MAX_POINTS] = {0};
+    const char *inputs[MAX_GAITS + 1];
+    for (int i = 0; i < a->n_gaits; i++)
+        inputs[i] = a->gaits[i];
+    inputs[a->n_gaits] = a->verify;
+    if (cli_check_output("continue", inputs, a->n_gaits + 1, NULL, a->out))
+        return HORSE_EXIT_BAD_INPUT;
+    memset(&b, 0, sizeof b);
+    b.a = a;
+    int n = 0;
+    int rc = load_family(a, &b.fam);
+    if (rc == HORSE_EXIT_OK)
+        rc = read_branch(a->verify, "--verify", 1, pts, &n);
+    if (rc)
+        return rc;
+    if (a->verify_points) {
+        if (parse_point_list(a->verify_points, n, a->verify, sel))
+            return HORSE_EXIT_BAD_INPUT;
+    } else {
+        for (int k = 0; k < n; k++)
+            sel[k] = 1;
+    }
+    if (a->from_set && fabs(a->from - pts[0].u) > 1e-9) {
+        fprintf(stderr, "horse continue: --verify: %s starts at U = %g m/s, not at --from %g\n",
+                a->verify, pts[0].u, a->from);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    if (a->resume && (rc = read_verified(a, n, rows, done)) != HORSE_EXIT_OK)
+        return rc;
+    rc = make_shooting(&b);
+    if (rc)
+        return rc;
+    horse_sim *sims[VERIFY_SETTINGS];
+    horse_sim *fine = NULL;
+    for (int s = 0; s < VERIFY_SETTINGS; s++) {
+        if (verify_settings[s].accuracy_factor == 1.0) {
+            sims[s] = b.sim;
+            continue;
+        }
+        if (!fine) {
+            horse_config cfg = stride_map_at_accuracy(
+                &b.fam.cfg[0], a->accuracy * verify_settings[s].accuracy_factor);
+            char err[512];
+            fine = horse_sim_create(&cfg, err, sizeof err);
+            if (!fine) {
+                fprintf(stderr, "horse continue: %s: %s\n", b.fam.path[0], err);
+                horse_sim_destroy(b.sim);
+                return HORSE_EXIT_BAD_INPUT;
+            }
+        }
+        sims[s] = fine;
+    }
+    interrupt_install();
+    /* The section's height and templates as the branch had them: point 0's
+     * member's reference pass (as --resume does), when there is work. */
+    int todo = 0;
+    for (int k = 0; k < n; k++)
+        todo += sel[k] && !done[k];
+    if (todo)
+        rc = first_point(&b, pts[0].u, NULL);
+    int failed = 0;
+    for (int k = 0; k < n && rc == HORSE_EXIT_OK; k++) {
+        if (!sel[k] || done[k])
+            continue;
+        verify_point(&b, sims, &pts[k], k, &rows[k]);
+        if (interrupt_signal()) {
+            fprintf(stderr, "horse continue: interrupted; %s keeps the points before %d "
+                            "(--resume goes on)\n", a->out, k);
+            rc = 128 + interrupt_signal();
+            break;
+        }
+        failed += isnan(rows[k].spread);
+        done[k] = 1;
+        rc = write_verified(a, rows, done, n, argc, argv);
+    }
+    if (rc == HORSE_EXIT_OK) {
+        int agree = 0, total = 0;
+        for (int k = 0; k < n; k++)
+            if (sel[k] && done[k]) {
+                const verify_row *r = &rows[k];
+                total++;
+                agree += r->agree;
+                printf("point %d, U %.4f m/s: stored %.4f; base %.4f, FD 10x %.4f, FD 0.1x "
+                       "%.4f, accuracy / 100 %.4f: spread %.4f, base - stored %+.4f: %s\n",
+                       k, r->u, r->stored, r->mod[0], r->mod[1], r->mod[2], r->mod[3],
+                       r->spread, r->diff, r->agree ? "agree" : "DISAGREE");
+            }
+        printf("%s: %d of %d points agree within %g\n", a->out, agree, total, a->tolerance);
+        if (failed)
+            rc = HORSE_EXIT_FAILURE;
+    }
+    shoot_jacobian_free(b.J);
+    horse_sim_destroy(fine);
+    horse_sim_destroy(b.sim);
+    return rc;
 }
 
 int cmd_continue(int argc, char **argv)
@@ -552,6 +959,8 @@ int cmd_continue(int argc, char **argv)
         usage_continue(stdout);
         return HORSE_EXIT_OK;
     }
+    if (a.verify)
+        return verify_branch(&a, argc, argv);
     /* The branch file is an input too when resumed, and meant to grow. */
     if (cli_check_output("continue", a.gaits, a.n_gaits, NULL, a.out))
         return HORSE_EXIT_BAD_INPUT;
@@ -569,7 +978,7 @@ int cmd_continue(int argc, char **argv)
     double dir = to > from ? 1.0 : -1.0;
     int n = 0;
     if (a.resume) {
-        rc = read_branch(&a, pts, &n);
+        rc = read_branch(a.out, "--resume", 2, pts, &n);
         if (rc)
             return rc;
         if (fabs(pts[0].u - from) > 1e-9) {
@@ -584,24 +993,9 @@ int cmd_continue(int argc, char **argv)
             return HORSE_EXIT_OK;
         }
     }
-    horse_config cfg = stride_map_at_accuracy(&b.fam.cfg[0], a.accuracy);
-    char err[512];
-    b.sim = horse_sim_create(&cfg, err, sizeof err);
-    if (!b.sim) {
-        fprintf(stderr, "horse continue: %s: %s\n", b.fam.path[0], err);
-        return HORSE_EXIT_BAD_INPUT;
-    }
-    b.ctx.fam = &b.fam;
-    b.ctx.map.cmd = "horse continue";
-    b.ctx.map.sim = b.sim;
-    b.ctx.map.m = a.segments;
-    shoot_default_options(&b.o);
-    b.o.log = a.verbose ? stderr : NULL;
-    b.o.tol = 100 * a.accuracy;
-    b.o.max_iter = a.max_iter;
-    b.o.fd_step = b.o.fd_time = 1e-5;
-    b.o.stall_ratio = 0.5;
-    b.o.final_jacobian = 1;
+    rc = make_shooting(&b);
+    if (rc)
+        return rc;
     interrupt_install();
 
     rc = first_point(&b, from, a.resume ? NULL : &pts[0]);

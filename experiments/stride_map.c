@@ -134,6 +134,7 @@ static int flow(void *user, int seg, const double *x, double tau, double *y, cha
     horse_result r;
     stride_map_unpack(&c->tmpl[seg], x, &s);
     int st = horse_sim_advance(c->sim, &s, tau, HORSE_UNTIL_TIME, &e, NULL, NULL, &r);
+    c->evaluations += r.realizations;
     if (st != HORSE_COMPLETED) {
         snprintf(msg, n, "segment %d: %s: %s", seg, horse_status_name(st), r.reason);
         return 1;

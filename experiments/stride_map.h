@@ -25,6 +25,8 @@ typedef struct stride_map {
     int dim[STRIDE_MAP_MAX_CUTS];
     double cut[STRIDE_MAP_MAX_CUTS + 1];   /* fractions of the period */
     double section_height;       /* m, hind1 foot height on the section */
+    long evaluations;            /* derivative evaluations of the segment flows so far (the
+                                    flows add to it; a caller zeroes it to count) */
 } stride_map;
 
 /* The shooting problem on m (flow and phase condition read m). */
