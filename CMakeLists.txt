@@ -297,6 +297,12 @@ add_test(NAME test_orbit
             --reference ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/results.csv $<TARGET_FILE:horse>
             ${HORSE_TABLE_DIR} ${HORSE_ORBIT_SPEEDS})
 set_tests_properties(test_orbit PROPERTIES LABELS "gaits;orbit" TIMEOUT 4800)
+# horse continue --verify: bad input, --resume on the committed verified points (nothing to
+# compute: seconds) and that file's agree column (docs/orbit.md).
+add_test(NAME test_continuation_verify
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_continuation_verify.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_continuation_verify PROPERTIES LABELS "cli;orbit;quick" TIMEOUT 120)
 
 # The lab (paper/lab/): the answer checker on good, wrong and malformed answers
 # (seconds), and the worked solutions run afresh through it against the committed key

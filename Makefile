@@ -107,6 +107,19 @@ continuation: all
 	$(BUILD)/horse continue $(CONTINUATION_GAITS) --from 5.2 --to 7.8 --points 40 \
 	    --out $(CONTINUATION_BRANCH) $(if $(wildcard $(CONTINUATION_BRANCH)),--resume)
 
+# The branch's multipliers checked (docs/orbit.md, "Are the branch's multipliers
+# numerical?"): the monodromy matrix of each point of CONTINUATION_VERIFY_POINTS (empty:
+# all) again at FD steps 1e-5, 1e-4 and 1e-6 (accuracy 1e-8) and 1e-5 at 1e-10, without
+# Newton, into experiments/continuation/gallop-branch-verified.csv, which make figures
+# draws. About 12 minutes of one core a point; resumable (points already there are kept).
+CONTINUATION_VERIFIED ?= experiments/continuation/gallop-branch-verified.csv
+CONTINUATION_VERIFY_POINTS ?= 4,5,11
+.PHONY: continuation-verify
+continuation-verify: all
+	$(BUILD)/horse continue $(CONTINUATION_GAITS) --verify $(CONTINUATION_BRANCH) \
+	    $(if $(CONTINUATION_VERIFY_POINTS),--verify-points $(CONTINUATION_VERIFY_POINTS)) \
+	    --out $(CONTINUATION_VERIFIED) $(if $(wildcard $(CONTINUATION_VERIFIED)),--resume)
+
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
 paper-deps:

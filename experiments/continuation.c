@@ -833,6 +833,8 @@ static void verify_point(branch_run *b, horse_sim *const *sims, const branch_poi
         double dt = cpu_seconds() - t0;
         row->evaluations += b->ctx.map.evaluations;
         row->cpu_s += dt;
+        if (interrupt_signal())
+            break;
         fprintf(stderr, "horse continue: --verify: point %d (U %.4f m/s), FD %g, accuracy %g: "
                         "max |multiplier| %.4f (%+.4f %+.4fi); %ld evaluations, %.1f s CPU\n",
                 k, p->u, vs->fd, a->accuracy * vs->accuracy_factor, row->mod[s], row->re[s],
@@ -916,8 +918,11 @@ static int verify_branch(const cont_args *a, int argc, char **argv)
             continue;
         verify_point(&b, sims, &pts[k], k, &rows[k]);
         if (interrupt_signal()) {
-            fprintf(stderr, "horse continue: interrupted; %s keeps the points before %d "
-                            "(--resume goes on)\n", a->out, k);
+            int kept = 0;
+            for (int j = 0; j < n; j++)
+                kept += done[j];
+            fprintf(stderr, "horse continue: interrupted at point %d; %s keeps the %d points "
+                            "done (--resume goes on)\n", k, a->out, kept);
             rc = 128 + interrupt_signal();
             break;
         }

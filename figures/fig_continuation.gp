@@ -1,11 +1,26 @@
 # Beyond the paper: the period-1 gallop followed across speed by
 # pseudo-arclength continuation (horse continue, docs/orbit.md): period, stride length
 # and the largest Floquet multiplier along the branch, against the mean speed.
-# Data: branch (default experiments/continuation/gallop-branch.csv, from make continuation).
+# Data: branch (default experiments/continuation/gallop-branch.csv, from make continuation);
+# verified (default experiments/continuation/gallop-branch-verified.csv, from make
+# continuation-verify), optional: the multipliers of some points re-evaluated at two FD steps
+# and two accuracies. When it exists, panel (c) draws filled only the verified points whose
+# four values agree, and the rest as small open grey points (unverified) or grey bars over
+# the four values (verified, disagreeing).
 figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
 if (!exists("branch")) branch = 'experiments/continuation/gallop-branch.csv'
+if (!exists("verified")) verified = 'experiments/continuation/gallop-branch-verified.csv'
+have_verified = system("test -f '".verified."' && echo 1 || echo 0") + 0
+# Its tolerance, from its settings line.
+tol = have_verified ? system("sed -n 's/^# settings:.*tolerance \\([0-9.e+-]*\\);.*/\\1/p' '".verified."'") : ''
 name = 'fig_continuation'
+
+# The four values of a verified point: fd 1e-5, 1e-4, 1e-6 at 1e-8, 1e-5 at 1e-10.
+vmin(a, b, c, d) = a < b ? (a < c ? (a < d ? a : d) : (c < d ? c : d)) : (b < c ? (b < d ? b : d) : (c < d ? c : d))
+vmax(a, b, c, d) = -vmin(-a, -b, -c, -d)
+m4min = 'vmin(column("max_modulus_base"), column("max_modulus_fd_large"), column("max_modulus_fd_small"), column("max_modulus_accurate"))'
+m4max = 'vmax(column("max_modulus_base"), column("max_modulus_fd_large"), column("max_modulus_fd_small"), column("max_modulus_accurate"))'
 
 # The last point: where the branch ended or the computation stopped.
 stats branch using 'mean_speed_m_per_s' nooutput
@@ -16,7 +31,7 @@ eval cell_cmd(branch, last, 'max_modulus'); m_end = VALUE
 do for [fmt in 'pdf png'] {
     eval term_for(fmt, name, 18, 7)
     keyfont = fmt eq 'pdf' ? ',6' : ',14'
-    set multiplot layout 1,3 title 'The period-1 gallop along its branch (pseudo-arclength continuation in the nominal speed U)' margins 0.07, 0.98, 0.2, 0.8 spacing 0.08
+    set multiplot layout 1,3 title 'The period-1 gallop along its branch (pseudo-arclength continuation in the nominal speed U)' margins 0.07, 0.98, 0.25, 0.8 spacing 0.08
     set grid lc rgb '#dddddd' lw 1 dt solid
     set xlabel 'mean speed (m/s)'
     # Whole and half metres a second: finer ticks run into each other at this width.
@@ -26,7 +41,12 @@ do for [fmt in 'pdf png'] {
     # Keys where the curves are not: above the flat period, left of the rising stride
     # length, below the multipliers (which stay above 0.3).
     set key top right reverse Left box lc rgb '#cccccc' samplen 1.5 width -4 font ''
-    set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.03 left
+    set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.02 left
+    if (have_verified) {
+        set label 91 sprintf('{/*0.75 (c) filled: verified, its 4 values (FD 1e-5, 1e-4, 1e-6 at accuracy 1e-8; 1e-5 at 1e-10) agree within %s; bar: their range, wider; grey: not verified.}', tol) at screen 0.01, screen 0.065 left
+    } else {
+        set label 91 '{/*0.75 (c): not verified: one FD Jacobian a point (step 1e-5, accuracy 1e-8); make continuation-verify checks points.}' at screen 0.01, screen 0.065 left
+    }
 
     set title '(a) period'
     set ylabel 'period (s)'
@@ -49,9 +69,17 @@ do for [fmt in 'pdf png'] {
     # Small and right: the one low point (0.3) is at 5.55 m/s.
     set key bottom right width -6 font keyfont
     set label 1 'last point' at u_end, m_end offset -1, -1.5 right font keyfont
+    if (!have_verified) {
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
-         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus', \
+         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus (not verified)', \
          branch using 'mean_speed_m_per_s':(abs($7)) with lines lc rgb '#ef8a62' dt (2,2) title '|Re| of the leading one'
+    } else {
+    set key bottom right width -4 font keyfont
+    plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 6 ps 0.5 lw 0.5 lc rgb '#aaaaaa' title 'not verified', \
+         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 4 ps 0.7 lc rgb '#555555' title 'verified, disagree: range', \
+         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_accurate') : NaN) with points pt 7 ps 1.0 lc rgb '#b2182b' title 'verified: they agree'
+    }
     unset label 1
     unset multiplot
     unset output
