@@ -111,7 +111,8 @@ continuation: all
 # numerical?"): the monodromy matrix of each point of CONTINUATION_VERIFY_POINTS (empty:
 # all) again at FD steps 1e-5, 1e-4 and 1e-6 (accuracy 1e-8) and 1e-5 at 1e-10, without
 # Newton, into experiments/continuation/gallop-branch-verified.csv, which make figures
-# draws. About 12 minutes of one core a point; resumable (points already there are kept).
+# draws. 7.5 million derivative evaluations a point (7-15 minutes of one core); resumable
+# (points already there are kept).
 CONTINUATION_VERIFIED ?= experiments/continuation/gallop-branch-verified.csv
 CONTINUATION_VERIFY_POINTS ?= 4,5,11
 .PHONY: continuation-verify

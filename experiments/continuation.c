@@ -791,7 +791,7 @@ static int read_verified(const cont_args *a, int n, verify_row *rows, int *done)
  * Jacobian at the rebuilt pass (tolerance infinite: no Newton step), the
  * multipliers. 0, or non-zero with a message. */
 static int verify_one(branch_run *b, horse_sim *sim, double fd, const branch_point *p,
-                      verify_row *row, int s)
+                      verify_row *row, int s, long *flows)
 {
     b->ctx.map.sim = sim;
     b->o.fd_step = b->o.fd_time = fd;
@@ -808,6 +808,9 @@ static int verify_one(branch_run *b, horse_sim *sim, double fd, const branch_poi
     row->mod[s] = r.max_modulus;
     lead_multiplier(&r, &row->re[s], &row->im[s]);
     row->residual[s] = fmax(r.residual, r.phase_residual);
+    *flows = r.flows;
+    fprintf(stderr, "horse continue: --verify: point %d: the rebuilt pass closes to %.2e, "
+                    "misses the section by %.2e m\n", row->point, r.residual, r.phase_residual);
     return 0;
 }
 
@@ -828,7 +831,8 @@ static void verify_point(branch_run *b, horse_sim *const *sims, const branch_poi
         row->mod[s] = row->re[s] = row->im[s] = row->residual[s] = NAN;
         b->ctx.map.evaluations = 0;
         double t0 = cpu_seconds();
-        if (verify_one(b, sims[s], vs->fd, p, row, s))
+        long flows = 0;
+        if (verify_one(b, sims[s], vs->fd, p, row, s, &flows))
             ok = 0;
         double dt = cpu_seconds() - t0;
         row->evaluations += b->ctx.map.evaluations;
@@ -836,9 +840,10 @@ static void verify_point(branch_run *b, horse_sim *const *sims, const branch_poi
         if (interrupt_signal())
             break;
         fprintf(stderr, "horse continue: --verify: point %d (U %.4f m/s), FD %g, accuracy %g: "
-                        "max |multiplier| %.4f (%+.4f %+.4fi); %ld evaluations, %.1f s CPU\n",
+                        "max |multiplier| %.4f (%+.4f %+.4fi); %ld segment flows, %ld "
+                        "evaluations, %.1f s CPU\n",
                 k, p->u, vs->fd, a->accuracy * vs->accuracy_factor, row->mod[s], row->re[s],
-                row->im[s], b->ctx.map.evaluations, dt);
+                row->im[s], flows, b->ctx.map.evaluations, dt);
         lo = fmin(lo, row->mod[s]);
         hi = fmax(hi, row->mod[s]);
     }
