@@ -48,7 +48,7 @@ typedef struct cont_args {
 
 static const opt continue_opts[] = {
     { "--out", OPT_STRING, ARG(out), 0, 0, 0, "FILE", "a file name", NULL,
-      "the branch CSV (required)" },
+      "the branch CSV (required; with --verify the verified CSV)" },
     { "--from", OPT_NUMBER, ARG(from), 0.5, 20, 0, "U", "a speed", "m/s",
       "nominal speed of the first point, m/s: one of the gaits'\n"
       "speeds (default the first gait's)" },
@@ -120,18 +120,20 @@ static const opt_command continue_command = {
     "its first point's U), the stride map is rebuilt at its U from its section\n"
     "state x0 as a continuation step rebuilds it, and the monodromy matrix is\n"
     "evaluated there, without Newton, at four settings: FD step 1e-5 at accuracy\n"
-    "A (the branch's own setting: the stored value again), 1e-4 and 1e-6 at A,\n"
-    "and 1e-5 at A / 100. VERIFIED.csv has one row a point: the stored and the\n"
-    "four max |multiplier|, their spread (largest minus smallest of the four),\n"
-    "the first one minus the stored one, and agree (1 when both are within D),\n"
-    "with the cost (evaluations, CPU seconds). Rewritten after every point.\n"
+    "A (the branch's own setting: it should give the stored value again), 1e-4\n"
+    "and 1e-6 at A, and 1e-5 at A / 100. VERIFIED.csv has one row a point: the\n"
+    "stored and the four max |multiplier|, their spread (largest minus smallest\n"
+    "of the four), the first one minus the stored one, and agree (1 when both\n"
+    "are within D), with the cost (evaluations, CPU seconds). Rewritten after\n"
+    "every point.\n"
     "\n",
     "\n"
     "A progress line per point goes to stderr. An ended branch keeps its reason\n"
     "as the file's last comment line; --resume on it prints it and stops.\n"
     "exit status: 0 the branch reached --to or --points or ended (the reason is\n"
-    "printed), 1 no orbit to start from or another failure, 2 bad input, 130\n"
-    "interrupted (143 SIGTERM).\n",
+    "printed), or --verify evaluated every point (agreeing or not), 1 no orbit to\n"
+    "start from, a --verify setting that could not be evaluated, or another\n"
+    "failure, 2 bad input, 130 interrupted (143 SIGTERM).\n",
     NULL, NULL,
     continue_opts, sizeof continue_opts / sizeof continue_opts[0],
     ARG(gaits), MAX_GAITS, "gait file", 0, 0, 19,
