@@ -81,55 +81,87 @@ if(HORSE_WITH_MUJOCO)
     horse_warnings(horse_mujoco)
 endif()
 
-# Experiments: gait files, the command line's subcommands, CSV records.
-# (List new experiment files here; experiments/horse.c is the executable.)
-add_library(horse_experiments STATIC
-    experiments/gait_file.c
-    experiments/run_csv.c
-    experiments/simulate.c
-    experiments/bench.c
-    experiments/params.c
-    experiments/search.c
-    experiments/search_ga.c
-    experiments/search_eval.c
-    experiments/search_genes.c
-    experiments/search_checkpoint.c
-    experiments/search_progress.c
-    experiments/strides.c
-    experiments/stability.c
-    experiments/check.c
-    experiments/cli.c
-    experiments/interrupt.c
-    experiments/out_file.c
-    experiments/options.c
-    experiments/run_record.c
-    experiments/reference.c
-    experiments/phases.c
-    experiments/stick_figure.c
-    experiments/sequence.c
-    experiments/recovery.c
-    experiments/disturb.c
-    experiments/sweep.c
-    experiments/cut.c
-    experiments/csv_read.c
-    experiments/table.c
-    experiments/gait_metrics.c
-    experiments/precision.c
-    experiments/regress.c
-    experiments/contact_metrics.c
-    experiments/touchdown.c)
-target_include_directories(horse_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments)
-target_link_libraries(horse_experiments PUBLIC horse_model PkgConfig::INIH PkgConfig::GSL Threads::Threads m)
+# Periodic orbits and Floquet multipliers (horse orbit, docs/orbit.md): the
+# generic multiple-shooting solver (experiments/lib/shooting.c, no Simbody) solves
+# its Newton systems with UMFPACK and takes eigenvalues with LAPACKE's dgeev.
+# Debian's SuiteSparse has no CMake or pkg-config file: found by header and
+# library.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+add_library(horse_shooting STATIC experiments/lib/shooting.c)
+target_include_directories(horse_shooting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/lib)
+target_include_directories(horse_shooting PRIVATE ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(horse_shooting PUBLIC
+    ${UMFPACK_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} PkgConfig::LAPACKE m)
+horse_warnings(horse_shooting)
+
+# The analysis library (experiments/lib/): gait files, strides, stability,
+# recovery, gait and contact metrics, run records, CSV reading, atomic output,
+# the stride map and the orbit core, the search's GA, evaluation and
+# checkpoints. It returns status codes and messages to its caller and prints
+# nothing. (List new analysis files here.)
+add_library(horse_analysis STATIC
+    experiments/lib/gait_file.c
+    experiments/lib/run_csv.c
+    experiments/lib/search_ga.c
+    experiments/lib/search_eval.c
+    experiments/lib/search_genes.c
+    experiments/lib/search_checkpoint.c
+    experiments/lib/search_progress.c
+    experiments/lib/strides.c
+    experiments/lib/stability.c
+    experiments/lib/interrupt.c
+    experiments/lib/out_file.c
+    experiments/lib/run_record.c
+    experiments/lib/reference.c
+    experiments/lib/stick_figure.c
+    experiments/lib/recovery.c
+    experiments/lib/csv_read.c
+    experiments/lib/gait_metrics.c
+    experiments/lib/contact_metrics.c
+    experiments/lib/stride_map.c)
+target_include_directories(horse_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/lib)
+target_link_libraries(horse_analysis PUBLIC horse_model horse_shooting PkgConfig::INIH PkgConfig::GSL
+    Threads::Threads m)
 if(HORSE_WITH_MUJOCO)
-    target_link_libraries(horse_experiments PUBLIC horse_mujoco)
+    target_link_libraries(horse_analysis PUBLIC horse_mujoco)
 endif()
-horse_warnings(horse_experiments)
-# Named in the output of horse bench, precision and regress.
-target_compile_definitions(horse_experiments PRIVATE
+horse_warnings(horse_analysis)
+# Named in the output of horse bench, precision and regress (experiments/lib/gait_metrics.c).
+target_compile_definitions(horse_analysis PRIVATE
     HORSE_SIMBODY_VERSION="${Simbody_VERSION}" HORSE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
-add_executable(horse experiments/horse.c)
-target_link_libraries(horse PRIVATE horse_experiments)
+# The command line (experiments/cli/): option parsing and one file per
+# subcommand, on the analysis library. (List new subcommands here;
+# experiments/cli/horse.c is the executable.)
+add_library(horse_cli STATIC
+    experiments/cli/cli.c
+    experiments/cli/options.c
+    experiments/cli/simulate.c
+    experiments/cli/bench.c
+    experiments/cli/params.c
+    experiments/cli/search.c
+    experiments/cli/check.c
+    experiments/cli/phases.c
+    experiments/cli/sequence.c
+    experiments/cli/disturb.c
+    experiments/cli/sweep.c
+    experiments/cli/cut.c
+    experiments/cli/table.c
+    experiments/cli/precision.c
+    experiments/cli/regress.c
+    experiments/cli/touchdown.c
+    experiments/cli/orbit.c
+    experiments/cli/continuation.c)
+target_include_directories(horse_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli)
+target_link_libraries(horse_cli PUBLIC horse_analysis)
+horse_warnings(horse_cli)
+
+add_executable(horse experiments/cli/horse.c)
+target_link_libraries(horse PRIVATE horse_cli)
 set_target_properties(horse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 horse_warnings(horse)
 
@@ -148,9 +180,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_controller.c)
     horse_c_test(test_controller tests/test_controller.c "unit;control;quick" 60 horse_control)
 endif()
 
-horse_c_test(test_gait_file tests/test_gait_file.c "unit;experiments;quick" 60 horse_experiments)
-horse_c_test(test_stability tests/test_stability.c "unit;experiments;quick" 60 horse_experiments)
-horse_c_test(test_touchdown tests/test_touchdown.c "unit;experiments;quick" 60 horse_experiments)
+horse_c_test(test_gait_file tests/test_gait_file.c "unit;experiments;quick" 60 horse_analysis)
+horse_c_test(test_stability tests/test_stability.c "unit;experiments;quick" 60 horse_analysis)
+horse_c_test(test_touchdown tests/test_touchdown.c "unit;experiments;quick" 60 horse_analysis)
 # The engine-neutral plant (model/plant.h) on hand-made states: no engine runs.
 horse_c_test(test_plant tests/test_plant.c "unit;model;quick" 60 horse_model)
 set_tests_properties(test_gait_file PROPERTIES
@@ -176,8 +208,8 @@ set_tests_properties(test_search PROPERTIES LABELS "cli;search" TIMEOUT 600)
 # reference and test_orbit use: the soft-neck table (the stance neck spring at
 # 500 N m/rad, half the paper's), the one fixed set we found that gallops cleanly at
 # all nine of the paper's speeds, 5.0-7.8 m/s, with 7.6 m/s on the way
-# (experiments/gaits_soft_neck.sh; experiments/figure_gaits.sh makes the same choice
-# for make figures). The paper-valued table, experiments/gaits (experiments/gaits.sh),
+# (experiments/scripts/gaits_soft_neck.sh; experiments/scripts/figure_gaits.sh makes the same choice
+# for make figures). The paper-valued table, experiments/gaits (experiments/scripts/gaits.sh),
 # lacks 7.8 m/s; test_gaits_paper_neck checks the speeds it has.
 set(HORSE_TABLE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/soft-neck)
 set(HORSE_TABLE_SPEEDS 5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8)
@@ -194,7 +226,7 @@ set_tests_properties(test_gaits_paper_neck PROPERTIES LABELS "gaits;physics" TIM
 # Numerical regression: every gait of tests/reference/results.csv (make reference
 # writes it) reproduces its gait metrics and energy residual (and, checked by
 # test_orbit, its largest Floquet multiplier) within the tolerances
-# horse regress derived when it wrote the file (experiments/regress.c,
+# horse regress derived when it wrote the file (experiments/cli/regress.c,
 # docs/regression.md). HORSE_REFERENCE_RESULTS and HORSE_REFERENCE_GAITS point it at
 # other gaits.
 set(HORSE_REFERENCE_RESULTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/results.csv CACHE FILEPATH
@@ -220,7 +252,7 @@ set_tests_properties(test_quick_regression PROPERTIES LABELS "quick;regression" 
 
 # Tolerance bands against the paper (tests/test_bands.sh states each band and its
 # source). They read the experiments' data in HORSE_BANDS_OUT/data: the script first runs
-# experiments/figures.sh --data-only there, which skips every fresh job, so after
+# experiments/scripts/figures.sh --data-only there, which skips every fresh job, so after
 # `make figures` (figures/out) it reruns nothing. test_known_differences checks that
 # each difference the script lists as known is still there. A sanitizer build keeps its
 # own data, so that its slower binary never replaces the data of make figures.
@@ -246,39 +278,19 @@ endforeach()
 set_tests_properties(test_known_differences PROPERTIES DEPENDS test_bands)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_physics.c)
-    horse_c_test(test_physics tests/test_physics.c "physics;model;quick" 900 horse_experiments)
+    horse_c_test(test_physics tests/test_physics.c "physics;model;quick" 900 horse_model)
 endif()
 
 # MuJoCo against Simbody: mass properties, the response to a known torque,
 # and the first strides of a gallop (tests/test_mujoco.c).
 if(HORSE_WITH_MUJOCO)
     add_executable(test_mujoco tests/test_mujoco.c)
-    target_link_libraries(test_mujoco PRIVATE horse_experiments)
+    target_link_libraries(test_mujoco PRIVATE horse_analysis)
     horse_warnings(test_mujoco)
     add_test(NAME test_mujoco
         COMMAND test_mujoco ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/gallop-5.2.ini)
     set_tests_properties(test_mujoco PROPERTIES LABELS "physics;model;mujoco" TIMEOUT 600)
 endif()
-
-# Periodic orbits and Floquet multipliers (horse orbit, docs/orbit.md): the
-# generic multiple-shooting solver (experiments/shooting.c, no Simbody) solves
-# its Newton systems with UMFPACK and takes eigenvalues with LAPACKE's dgeev.
-# Debian's SuiteSparse has no CMake or pkg-config file: found by header and
-# library.
-find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(UMFPACK_LIBRARY umfpack REQUIRED)
-find_library(AMD_LIBRARY amd REQUIRED)
-find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
-pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
-add_library(horse_shooting STATIC experiments/shooting.c)
-target_include_directories(horse_shooting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments)
-target_include_directories(horse_shooting PRIVATE ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(horse_shooting PUBLIC
-    ${UMFPACK_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} PkgConfig::LAPACKE m)
-horse_warnings(horse_shooting)
-target_sources(horse_experiments PRIVATE experiments/orbit.c experiments/stride_map.c
-    experiments/continuation.c)
-target_link_libraries(horse_experiments PUBLIC horse_shooting)
 
 # test_shooting: the solver on flows with a known cycle. test_orbit: (a) the
 # reference records a stable cycle for every gait of the table; (b) each gait of

@@ -16,7 +16,7 @@ PAPER_PACKAGES := texlive-latex-base texlive-latex-recommended
 FIGURES_OUT ?= figures/out
 # The gait table of the figures, the bands and the regression reference: the
 # soft-neck table, which reaches all nine of the paper's speeds (docs/search.md;
-# experiments/figure_gaits.sh and CMakeLists.txt name the same).
+# experiments/scripts/figure_gaits.sh and CMakeLists.txt name the same).
 GAIT_TABLE ?= experiments/gaits/soft-neck
 
 .PHONY: all deps test asan figures bench gaits clean paper paper-deps
@@ -54,10 +54,10 @@ asan: deps
 	ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
 
 figures: all
-	HORSE=$(BUILD)/horse GAIT_DIR=$(GAIT_TABLE) OUT=$(FIGURES_OUT) bash experiments/figures.sh
+	HORSE=$(BUILD)/horse GAIT_DIR=$(GAIT_TABLE) OUT=$(FIGURES_OUT) bash experiments/scripts/figures.sh
 
 # BENCH_GAIT: the gallop timed (the paper names 6.8 m/s); BENCH_FLAGS=--figures also
-# times experiments/figures.sh --force (long: it redoes every figure).
+# times experiments/scripts/figures.sh --force (long: it redoes every figure).
 BENCH_GAIT ?= $(GAIT_TABLE)/gallop-6.8.ini
 BENCH_FLAGS ?=
 bench: all
@@ -76,23 +76,23 @@ reference: all
 # continue), then the soft-neck table searched from it (experiments/gaits/soft-neck,
 # about an hour). Never part of test or figures. See docs/search.md.
 gaits: all
-	HORSE=$(BUILD)/horse bash experiments/gaits.sh
-	HORSE=$(BUILD)/horse bash experiments/gaits_soft_neck.sh
+	HORSE=$(BUILD)/horse bash experiments/scripts/gaits.sh
+	HORSE=$(BUILD)/horse bash experiments/scripts/gaits_soft_neck.sh
 
 # The fastest gallop (the paper's footnote 6): the table's 7.8 m/s gait
 # searched on at 8.0, 8.2, ... m/s until no gait passes or an aerial phase opens
 # between the hind and fore contacts (experiments/gaits/fastest/, docs/search.md).
 # Resumable; not part of test or figures, which plot its committed summary.csv.
 # The gait table on ground with friction (ground.mu = 0.8), searched for feet that
-# meet the ground at its speed (experiments/gaits_friction.sh, docs/search.md).
+# meet the ground at its speed (experiments/scripts/gaits_friction.sh, docs/search.md).
 # Hours; resumable from the checkpoints beside the gaits. Not part of test or figures.
 .PHONY: gaits-friction
 gaits-friction: all
-	HORSE=$(BUILD)/horse bash experiments/gaits_friction.sh
+	HORSE=$(BUILD)/horse bash experiments/scripts/gaits_friction.sh
 
 .PHONY: fastest
 fastest: all
-	HORSE=$(BUILD)/horse bash experiments/fastest_gallop.sh
+	HORSE=$(BUILD)/horse bash experiments/scripts/fastest_gallop.sh
 
 # The period-1 gallop followed across speed (pseudo-arclength continuation,
 # docs/orbit.md): experiments/continuation/gallop-branch.csv, which make figures

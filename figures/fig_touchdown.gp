@@ -5,7 +5,7 @@
 #       bars from the smallest to the largest over the stances), with the paper's zero;
 #   (b) the same normal to the ground;
 #   (c), (d) the vertical and horizontal ground force of each limb over one stride of the
-#       figures' gait (data/touchdown/stride.csv: 10 kHz samples, experiments/one_stride.awk),
+#       figures' gait (data/touchdown/stride.csv: 10 kHz samples, experiments/scripts/one_stride.awk),
 #       in body weights.
 # Published horse values (ref/touchdown_horses.csv) where they apply: hoof velocity at
 # impact in (a) and (b), peak vertical force in (c).

@@ -6,20 +6,20 @@
 #
 # Environment: FIGURES_OUT (the figures directory, default figures/out), HORSE (default
 # build/horse), GAIT_DIR (default experiments/gaits/soft-neck), SPEEDS, DISTURB_GAIT, FIG_GAIT:
-# as experiments/figures.sh, with the same defaults (experiments/figure_gaits.sh).
+# as experiments/scripts/figures.sh, with the same defaults (experiments/scripts/figure_gaits.sh).
 #
 # Generated into paper/build/ (with LaTeX's own files):
 #   numbers.tex  the numbers the text quotes (figures/numbers.sh)
 #   gaits.tex    the gaits of the figures, the speeds the gait table lacks, the
-#                continuation branch's numbers (BRANCH, as experiments/figures.sh)
+#                continuation branch's numbers (BRANCH, as experiments/scripts/figures.sh)
 #   bands.tex    the tolerance bands and their results (tests/test_bands.sh --check-only)
-#   jobs.txt     the command of every figure job (experiments/figures.sh --list)
+#   jobs.txt     the command of every figure job (experiments/scripts/figures.sh --list)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 OUT=${FIGURES_OUT:-figures/out}
 HORSE=${HORSE:-build/horse}
-. experiments/figure_gaits.sh
+. experiments/scripts/figure_gaits.sh
 B=paper/build
 T0=$SECONDS
 
@@ -39,7 +39,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 mkdir -p "$B"
-# Which gaits the figures use, and what the gait table lacks (experiments/figure_gaits.sh).
+# Which gaits the figures use, and what the gait table lacks (experiments/scripts/figure_gaits.sh).
 {
     echo "% written by paper/build.sh; do not edit"
     echo "\\newcommand{\\FigGait}{$FIG_GAIT}"
@@ -92,7 +92,7 @@ bash tests/test_bands.sh --check-only --tex "$B/bands.tex" "$HORSE" "$GAIT_DIR" 
     >"$B/bands.log" 2>&1 || true
 [ -f "$B/bands.tex" ] || { echo "paper: tests/test_bands.sh wrote no $B/bands.tex (see $B/bands.log)" >&2; exit 1; }
 HORSE=$HORSE GAIT_DIR=$GAIT_DIR OUT=$OUT SPEEDS=$SPEEDS DISTURB_GAIT=$DISTURB_GAIT FIG_GAIT=$FIG_GAIT \
-    bash experiments/figures.sh --list | fold -w 96 >"$B/jobs.txt"
+    bash experiments/scripts/figures.sh --list | fold -w 96 >"$B/jobs.txt"
 
 figdir=$(cd "$OUT" && pwd)
 gendir=$(cd "$B" && pwd)

@@ -3,7 +3,7 @@
 #
 #   test_bands.sh [--known] [--check-only] [--tex FILE] HORSE GAIT_DIR OUT SPEED...
 #
-# First runs experiments/figures.sh --data-only (horse cut, phases and sweep of every
+# First runs experiments/scripts/figures.sh --data-only (horse cut, phases and sweep of every
 # gait, horse disturb of the Fig. 7 gait) with GAIT_DIR and OUT. figures.sh skips every job
 # whose output in OUT/data is fresh, so after `make figures` (OUT = figures/out) this
 # costs nothing; from a clean clone it runs the experiments (JOBS at a time, default
@@ -68,7 +68,7 @@
 #               most 1.0 on the gait table's no-slip ground: a hoof gets about 1 or
 #               less (paper/sources.md; no measured hoof-on-turf value was found).
 # The friction table (FRICTION_DIR, default experiments/gaits/friction: ground.mu 0.8,
-# searched for slow feet; experiments/gaits_friction.sh), when it holds gaits:
+# searched for slow feet; experiments/scripts/gaits_friction.sh), when it holds gaits:
 #   friction_table  a gait at each of the paper's nine speeds.
 #   f_touchdown the touchdown band on the friction table, and no stance slips 1 cm or
 #               more (each stance's slip, the foot's anchor's travel).
@@ -86,7 +86,7 @@ declare -A KNOWN=(
     [onset_fore2]="fore2 starts retracting when fore1 passes the perpendicular to the body (the paper's trigger); as a fraction of the time between the fore footfalls that is 67-71 % up to 6.4 m/s, inside the band, and 45-46 % at 6.8-7.8 m/s, below it, where the fore2 aerial targets of the widened range (1.04-1.10 rad) put the fore2 foot further forward so that it lands later"
     [touchdown]="on the no-slip ground of the gait table the feet do not meet it at its speed: from 6.0 m/s hind1 lands moving forward at 3-5 m/s, and fore1 at 1.6-2.8 m/s at every speed (table_touchdown): hind1 starts retracting a few ms before it lands, and eq. 2 holds a fore foot at V_target_fore < U, so that it lands moving forward at about U - V_target_fore cos(angle)"
     [friction]="the no-slip ground supplies whatever horizontal force the legs ask for, up to 2-6 times the vertical force, at the impact of touchdown and at lift-off"
-    [friction_table]="the friction table is not complete: its searches (experiments/gaits_friction.sh, about 1-2 minutes a generation on one core) have found gaits at the speeds it lists only"
+    [friction_table]="the friction table is not complete: its searches (experiments/scripts/gaits_friction.sh, about 1-2 minutes a generation on one core) have found gaits at the speeds it lists only"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at every speed but 7.8 m/s: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
@@ -175,7 +175,7 @@ done
 GAIT_DIR=$gait_dir
 SPEEDS="${present[*]}"
 unset FIG_GAIT DISTURB_GAIT
-. "$root/experiments/figure_gaits.sh"
+. "$root/experiments/scripts/figure_gaits.sh"
 table_missing=()
 for u in $PAPER_SPEEDS; do
     [ -f "$gait_dir/gallop-$u.ini" ] || table_missing+=("$u")
@@ -187,11 +187,11 @@ else
 fi
 
 if [ $check_only = 0 ] && [ ${#present[@]} -gt 0 ]; then
-    echo "test_bands: experiments/figures.sh --data-only on ${present[*]} m/s into $out (fresh jobs are skipped)"
+    echo "test_bands: experiments/scripts/figures.sh --data-only on ${present[*]} m/s into $out (fresh jobs are skipped)"
     HORSE=$horse GAIT_DIR=$gait_dir OUT=$out SPEEDS="${present[*]}" DISTURB_GAIT=$DISTURB_GAIT \
-        bash "$root/experiments/figures.sh" --data-only
+        bash "$root/experiments/scripts/figures.sh" --data-only
     rc=$?
-    [ $rc -eq 0 ] || record experiments FAIL "experiments/figures.sh --data-only exit $rc (see its output above and $out/logs/); the bands check the data that exists" 0
+    [ $rc -eq 0 ] || record experiments FAIL "experiments/scripts/figures.sh --data-only exit $rc (see its output above and $out/logs/); the bands check the data that exists" 0
 fi
 
 # ------------------------------------------------------------ per-speed bands
@@ -245,7 +245,7 @@ for u in "${present[@]}"; do
         record k_leg $st "$u m/s: k_leg $(fmt %.1f "$(awk -v k="$k" 'BEGIN { print (k == "nan") ? "nan" : k / 1000 }')") kN/m, band 22-40 kN/m"
 
         # Table 2's band at the mean speed: the two measured speeds around it (the end
-        # one beyond them), min(mean - sem) to max(mean + sem); as experiments/table.c.
+        # one beyond them), min(mean - sem) to max(mean + sem); as experiments/cli/table.c.
         um=$(num "$(csv "$sweep" mean_speed_m_s)")
         co=$(num "$(csv "$sweep" co_match_horse_j_per_n)")
         band=$(awk -v u="$um" 'BEGIN {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command-line checks of the figure and table subcommands (phases, sequence, disturb,
-# sweep, cut, table, touchdown, continue, orbit) and of experiments/figures.sh: help, bad input (exit 2), outputs
+# sweep, cut, table, touchdown, continue, orbit) and of experiments/scripts/figures.sh: help, bad input (exit 2), outputs
 # written whole (no temporary file left), short real runs on a committed gait.
 # usage: tests/test_figures_cli.sh PATH/TO/horse
 # Ends with a line "N passed, M failed"; exit status 0 only if M is 0.
@@ -177,11 +177,11 @@ contains "$work/out" "fore2" "touchdown prints every limb"
 no_tmp "$work/td" "touchdown outputs renamed into place"
 
 # --- figures.sh: a missing gait is an error, not a skip
-HORSE="$horse" SPEEDS="5.0 9.9" bash "$root/experiments/figures.sh" >"$work/out" 2>"$work/err"
+HORSE="$horse" SPEEDS="5.0 9.9" bash "$root/experiments/scripts/figures.sh" >"$work/out" 2>"$work/err"
 got=$?
 [ "$got" -ne 0 ] && pass || fail "figures.sh with a missing gait exited 0"
 contains "$work/err" "gallop-9.9.ini" "figures.sh names the missing gait"
-HORSE="$work/no-horse" bash "$root/experiments/figures.sh" >"$work/out" 2>"$work/err"
+HORSE="$work/no-horse" bash "$root/experiments/scripts/figures.sh" >"$work/out" 2>"$work/err"
 [ $? -ne 0 ] && pass || fail "figures.sh without a binary exited 0"
 
 echo "$passed passed, $failed failed"

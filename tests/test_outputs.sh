@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Outputs never destroy a file (experiments/out_file.h): an output that names
+# Outputs never destroy a file (experiments/lib/out_file.h): an output that names
 # an input is refused; devices, FIFOs and standard output are written in place;
 # a symlink keeps being a link; a failed write exits 1, names the path and
 # leaves no file; an interrupt leaves no temporary file. Also gait files saved

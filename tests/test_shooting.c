@@ -1,4 +1,4 @@
-/* The multiple-shooting solver (experiments/shooting.h) on flows whose
+/* The multiple-shooting solver (experiments/lib/shooting.h) on flows whose
  * periodic orbit and Floquet multipliers are known in closed form; no
  * simulation.
  *

@@ -1,5 +1,5 @@
-/* The stability test (experiments/stability.h) and the stride log
- * (experiments/strides.h) on hand-made data: no simulation. */
+/* The stability test (experiments/lib/stability.h) and the stride log
+ * (experiments/lib/strides.h) on hand-made data: no simulation. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* The contact metrics of `horse touchdown` (experiments/contact_metrics.h) on a
+/* The contact metrics of `horse touchdown` (experiments/lib/contact_metrics.h) on a
  * hand-made stream of events and 1 kHz samples with known answers: no
  * simulation. Body weight 1000 N, so 1 N s = 1 ms x 1 body weight.
  *

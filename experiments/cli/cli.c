@@ -1,0 +1,156 @@
+/* Helpers for the figure and table subcommands (experiments/cli/cli.h). */
+#include "cli.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "gait_file.h"
+#include "out_file.h"
+
+int cli_option_value(int argc, char **argv, int *i, const char *name, const char **value,
+                     int *missing)
+{
+    size_t n = strlen(name);
+    const char *a = argv[*i];
+    if (strncmp(a, name, n) != 0)
+        return 0;
+    if (a[n] == '=') {
+        *value = a + n + 1;
+        return 1;
+    }
+    if (a[n] != '\0')
+        return 0;
+    if (*i + 1 >= argc) {
+        *missing = 1;
+        return 1;
+    }
+    *value = argv[++*i];
+    return 1;
+}
+
+int cli_set_option(int argc, char **argv, int *i, const char **sets, int *n_sets,
+                   const char **problem)
+{
+    const char *v = NULL;
+    int missing = 0;
+    *problem = NULL;
+    if (!cli_option_value(argc, argv, i, "--set", &v, &missing))
+        return 0;
+    if (missing)
+        *problem = "--set needs section.key=value";
+    else if (*n_sets == CLI_MAX_SETS)
+        *problem = "more than 256 --set options";
+    else
+        sets[(*n_sets)++] = v;
+    return 1;
+}
+
+int cli_number(const char *s, double min, double max, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || !isfinite(v) || v < min || v > max)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+int cli_positive(const char *s, double max, double *out)
+{
+    double v;
+    if (!cli_number(s, 0, max, &v) || v <= 0)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+int cli_integer(const char *s, int min, int max, int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || errno || v < min || v > max)
+        return 0;
+    *out = (int)v;
+    return 1;
+}
+
+int cli_load_config(const char *cmd, const char *gait, const char *const *sets, int n_sets,
+                    double output_interval, horse_config *cfg)
+{
+    char err[1024];
+    if (gait_file_read(gait, cfg, err, sizeof err) != GAIT_OK) {
+        fprintf(stderr, "horse %s: %s\n", cmd, err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    if (output_interval > 0)
+        cfg->sim.output_interval = output_interval;
+    for (int i = 0; i < n_sets; i++) {
+        if (gait_file_set(cfg, sets[i], err, sizeof err) != GAIT_OK) {
+            fprintf(stderr, "horse %s: %s\n", cmd, err);
+            return HORSE_EXIT_BAD_INPUT;
+        }
+    }
+    if (horse_config_check(cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "horse %s: %s: %s\n", cmd, gait, err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+int cli_check_output(const char *cmd, const char *const *inputs, int n_inputs, const char *dir,
+                     const char *name)
+{
+    for (int i = 0; i < n_inputs; i++)
+        out_file_input(inputs[i]);
+    char err[1024];
+    if (name && out_file_check(dir, name, err, sizeof err) != 0) {
+        fprintf(stderr, "horse %s: %s\n", cmd, err);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+void cli_gait_stem(const char *gait, char *buf, size_t n)
+{
+    const char *base = strrchr(gait, '/');
+    base = base ? base + 1 : gait;
+    size_t len = strlen(base);
+    if (len > 4 && strcmp(base + len - 4, ".ini") == 0)
+        len -= 4;
+    if (len >= n)
+        len = n - 1;
+    memcpy(buf, base, len);
+    buf[len] = '\0';
+}
+
+void cli_json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            fprintf(f, "\\%c", ch);
+        else if (ch == '\n')
+            fputs("\\n", f);
+        else if (ch < 0x20)
+            fprintf(f, "\\u%04x", ch);
+        else
+            fputc(ch, f);
+    }
+    fputc('"', f);
+}
+
+void cli_json_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.9g", v);
+    else
+        fputs("null", f);
+}

@@ -1,0 +1,588 @@
+/* `horse orbit`: the gallop's exact limit cycle by multiple shooting, its
+ * Floquet multipliers, and a start file on the cycle. docs/orbit.md explains
+ * the state, the section, the cuts and the two accuracy stages. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "gait_file.h"
+#include "options.h"
+#include "horse.h"
+#include "interrupt.h"
+#include "orbit.h"
+#include "shooting.h"
+#include "stride_map.h"
+
+#define MAX_CUTS STRIDE_MAP_MAX_CUTS
+
+
+/* ------------------------------------------------------------ options */
+
+typedef struct orbit_args {
+    const char *gait;
+    const char *write_start;
+    const char *sets[CLI_MAX_SETS];
+    int n_sets;
+    int segments, max_iter, follow, fit_from, average, strides;
+    double tol, accuracy, coarse_accuracy, transient, fd_step;
+    int json, verbose, help;
+} orbit_args;
+
+#define ARG(field) offsetof(orbit_args, field)
+
+static const opt orbit_opts[] = {
+    { "--segments", OPT_INTEGER, ARG(segments), 1, MAX_CUTS, 0, "N", "a whole number", NULL,
+      "shooting segments per stride, 1..32 (default 8)" },
+    { "--tol", OPT_NUMBER, ARG(tol), 1e-14, 1e-2, 0, "X", "a number", NULL,
+      "residual tolerance, state units (m, rad, m/s, rad/s, s;\n"
+      "default 1e-8)" },
+    { "--accuracy", OPT_NUMBER, ARG(accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
+      "integrator accuracy of the final stage (default 1e-10;\n"
+      "events located to A / 100 s)" },
+    { "--coarse-accuracy", OPT_NUMBER, ARG(coarse_accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
+      "accuracy of the first stage (default 1e-8)" },
+    { "--transient", OPT_NUMBER, ARG(transient), 0, 1e4, 0, "S", "a time", "s",
+      "simulated time before the reference pass, s (default 20)" },
+    { "--average", OPT_INTEGER, ARG(average), 1, 1000, 0, "N", "a whole number", NULL,
+      "start Newton from the mean of N consecutive strides'\n"
+      "section states (default 1: one stride). For a gallop\n"
+      "whose strides alternate around an unstable cycle, the\n"
+      "mean is near that cycle where one stride is not" },
+    { "--strides", OPT_INTEGER, ARG(strides), 1, 2, 0, "K", "a whole number", NULL,
+      "strides a period: 1 (default), or 2 for the period-2\n"
+      "cycle a gallop runs on after a period doubling (a\n"
+      "multiplier of its period-1 cycle past -1); the period\n"
+      "and the multipliers are then those of two strides.\n"
+      "Near the bifurcation Newton may return the period-1\n"
+      "cycle traced twice (docs/orbit.md). Takes no --average" },
+    { "--max-iter", OPT_INTEGER, ARG(max_iter), 1, 100, 0, "N", "a whole number", NULL,
+      "Newton steps per stage (default 10)" },
+    { "--fd-step", OPT_NUMBER, ARG(fd_step), 1e-9, 1e-3, 0, "H", "a number", NULL,
+      "finite-difference step of the final stage, state units\n"
+      "and s (default 1e-5, as the first stage)" },
+    { "--write-start", OPT_STRING, ARG(write_start), 0, 0, 0, "OUT", "a file name", NULL,
+      "write the gait with a [state] section: the orbit at the\n"
+      "section, t = 0 (a run from OUT starts on the cycle)" },
+    { "--follow", OPT_INTEGER, ARG(follow), 1, 1000, 0, "N", "a whole number", NULL,
+      "no shooting: run the gait from its initial state ([state]\n"
+      "if it has one) through N + 1 hind1 touchdowns at --accuracy\n"
+      "and print how far each touchdown state is from the\n"
+      "previous one (the drift) and its mean decay per cycle\n"
+      "(exp of the least-squares slope of ln drift)" },
+    { "--fit-from", OPT_INTEGER, ARG(fit_from), 1, 1000, 0, "K", "a whole number", NULL,
+      "with --follow: fit the decay to cycles K..N only (default\n"
+      "1), once the faster modes have died out" },
+    { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
+      "override one gait-file key (`horse params`; state.KEY for a\n"
+      "gait with a [state] section)" },
+    { "--json", OPT_FLAG, ARG(json), 0, 0, 0, NULL, NULL, NULL,
+      "print the result as one JSON object: residual, period,\n"
+      "multipliers ([re, im], largest modulus first),\n"
+      "max_modulus, trivial_index, ... (--follow: cycles, drift)" },
+    { "--verbose", OPT_FLAG, ARG(verbose), 0, 0, 0, NULL, NULL, NULL,
+      "Newton progress on stderr" },
+    { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL,
+      "this text" },
+};
+
+static const opt_command orbit_command = {
+    "orbit",
+    "usage: horse orbit GAIT.ini [--segments N] [--tol X] [--accuracy A]\n"
+    "                   [--coarse-accuracy A] [--transient S] [--average N] [--max-iter N]\n"
+    "                   [--fd-step H] [--strides 1|2]\n"
+    "                   [--write-start OUT.ini] [--set section.key=value]...\n"
+    "                   [--json] [--verbose]\n"
+    "       horse orbit GAIT.ini --follow N [--fit-from K] [--accuracy A] [--set ...]\n"
+    "                   [--json]\n"
+    "\n"
+    "Find the gait's period-1 limit cycle (or with --strides 2 its period-2\n"
+    "cycle) by multiple shooting and print its residual, period and Floquet\n"
+    "multipliers (docs/orbit.md).\n"
+    "\n"
+    "The state is everything that decides the future except the forward\n"
+    "position (cyclic): 12 coordinates, 13 speeds, the ground anchor of each\n"
+    "foot in contact (relative to the back pin), the time left on each armed\n"
+    "controller clock and the debounce time elapsed for each lifting stance\n"
+    "foot. The discrete state (phases, flags) along the stride is the reference\n"
+    "pass's. The section: the hind1 foot at the height it has 3 ms before hind1\n"
+    "starts retracting on the reference pass (the aerial phase). The stride is cut\n"
+    "into N segments (default 8) at fixed fractions of the period, each at least\n"
+    "1.5 ms from any event of the reference pass; the period is an unknown.\n"
+    "Newton's method with finite-difference Jacobians (through the events) and\n"
+    "UMFPACK: first at the coarse accuracy to 1e-6, then at --accuracy to --tol.\n"
+    "The multipliers are the eigenvalues of the monodromy matrix, evaluated at\n"
+    "the converged orbit at --accuracy. One of them is 1, with the flow\n"
+    "direction as eigenvector (the time shift along the cycle): it is the\n"
+    "trivial one, marked and left out of max_modulus.\n"
+    "\n",
+    "\n"
+    "exit status: 0 converged and stable (max_modulus < 1), 4 converged but not\n"
+    "stable, 1 no convergence or another failure, 3 the horse fell, 2 bad input,\n"
+    "130 interrupted (143 SIGTERM). --follow: 0, or 3 / 1 if the run fell / failed.\n",
+    NULL, NULL,
+    orbit_opts, sizeof orbit_opts / sizeof orbit_opts[0],
+    ARG(gait), 1, "gait file", ARG(sets), ARG(n_sets), 0,
+};
+
+void usage_orbit(FILE *f)
+{
+    opt_usage(&orbit_command, f);
+}
+
+static void default_args(orbit_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->segments = 8;
+    a->max_iter = 10;
+    a->fit_from = 1;
+    a->average = 1;
+    a->strides = 1;
+    a->tol = 1e-8;
+    a->accuracy = ORBIT_ACCURACY;
+    a->coarse_accuracy = 1e-8;
+    a->transient = 20.0;
+    /* 1e-5, not smaller: the return map has kinks (see docs/orbit.md); at
+     * 1e-6 the dominant multiplier came out 0.01 below what simulated
+     * disturbances show, at 1e-5 it matched them. */
+    a->fd_step = 1e-5;
+}
+
+static int parse_args(int argc, char **argv, orbit_args *a)
+{
+    default_args(a);
+    int n_gaits;
+    int rc = opt_parse(&orbit_command, a, argc, argv, &n_gaits);
+    if (rc)
+        return rc;
+    if (!a->help && !a->gait)
+        return opt_bad_usage(&orbit_command, "%s", "no gait file given");
+    if (a->follow && a->write_start)
+        return opt_bad_usage(&orbit_command, "%s", "--follow runs no shooting: it cannot --write-start");
+    if (a->strides == 2 && a->average > 1)
+        return opt_bad_usage(&orbit_command, "%s", "--strides 2 takes no --average (a mean over strides "
+                                        "mixes the two strides of the period)");
+    if (a->fit_from > 1 && a->fit_from + 1 > a->follow)
+        return opt_bad_usage(&orbit_command, "%s", "--fit-from K needs --follow N with N >= K + 1 (two "
+                                        "cycles to fit)");
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ --follow */
+
+static int follow_failure(int status, const horse_result *r)
+{
+    fprintf(stderr, "horse orbit: --follow: %s (%s at t = %.4f s)\n", r->reason,
+            horse_status_name(status), r->t_end);
+    return status == HORSE_FELL ? HORSE_EXIT_FELL : HORSE_EXIT_FAILURE;
+}
+
+static int follow(const orbit_args *a, horse_sim *sim)
+{
+    horse_state s, e;
+    horse_result r;
+    horse_sim_initial_state(sim, &s);
+    double prev[SHOOT_MAX_DIM], cur[SHOOT_MAX_DIM];
+    double drift[1001], t_td[1002];
+    int n_prev = 0;
+    for (int k = 0; k <= a->follow; k++) {
+        if (interrupt_signal()) {
+            fprintf(stderr, "horse orbit: interrupted\n");
+            return 128 + interrupt_signal();
+        }
+        int st = horse_sim_advance(sim, &s, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e, NULL,
+                                   NULL, &r);
+        if (st == HORSE_COMPLETED) {
+            fprintf(stderr, "horse orbit: no hind1 touchdown within %g s after t = %.4f s\n",
+                    STRIDE_LIMIT, s.t);
+            return HORSE_EXIT_FAILURE;
+        }
+        if (st != HORSE_STOPPED)
+            return follow_failure(st, &r);
+        int n = stride_map_pack(&e, cur);
+        t_td[k] = e.t;
+        if (k > 0) {
+            if (n != n_prev) {
+                fprintf(stderr, "horse orbit: touchdown %d has another discrete state than the "
+                                "one before\n", k);
+                return HORSE_EXIT_FAILURE;
+            }
+            double d = 0;
+            for (int i = 0; i < n; i++)
+                d = fmax(d, fabs(cur[i] - prev[i]));
+            drift[k - 1] = d;
+        }
+        memcpy(prev, cur, sizeof cur);
+        n_prev = n;
+        s = e;
+    }
+    int n = a->follow;
+    double max_drift = 0;
+    for (int k = 0; k < n; k++)
+        max_drift = fmax(max_drift, drift[k]);
+    /* Mean decay per cycle: exp of the least-squares slope of ln(drift) over
+     * the cycle index, cycles fit_from..n (a complex dominant pair makes
+     * single ratios wobble). */
+    double decay = NAN;
+    if (n >= 2) {
+        double sk = 0, sl = 0, skk = 0, skl = 0;
+        int m = 0;
+        for (int k = a->fit_from - 1; k < n; k++) {
+            if (!(drift[k] > 0))
+                continue;
+            double l = log(drift[k]);
+            sk += k;
+            sl += l;
+            skk += (double)k * k;
+            skl += k * l;
+            m++;
+        }
+        double den = m * skk - sk * sk;
+        if (m >= 2 && den > 0)
+            decay = exp((m * skl - sk * sl) / den);
+    }
+    if (a->json) {
+        printf("{\"gait\": ");
+        cli_json_string(stdout, a->gait);
+        printf(", \"accuracy\": ");
+        cli_json_number(stdout, a->accuracy);
+        printf(", \"cycles\": [");
+        for (int k = 0; k < n; k++) {
+            printf("%s{\"cycle\": %d, \"t_touchdown\": %.12g, \"duration\": %.12g, \"drift\": ",
+                   k ? ", " : "", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k]);
+            cli_json_number(stdout, drift[k]);
+            printf("}");
+        }
+        printf("], \"max_drift\": ");
+        cli_json_number(stdout, max_drift);
+        printf(", \"fit_from\": %d, \"decay_per_cycle\": ", a->fit_from);
+        cli_json_number(stdout, decay);
+        printf("}\n");
+    } else {
+        printf("%s: %d cycles from hind1 touchdown at t = %.6f s, accuracy %g\n", a->gait, n,
+               t_td[0], a->accuracy);
+        printf("cycle  t_touchdown_s   duration_s     drift\n");
+        for (int k = 0; k < n; k++)
+            printf("%5d  %13.9f  %11.9f  %.3e\n", k + 1, t_td[k + 1], t_td[k + 1] - t_td[k],
+                   drift[k]);
+        printf("max drift %.3e; mean decay per cycle %.6f (least-squares slope of ln drift, "
+               "cycles %d-%d)\n", max_drift, decay, a->fit_from, n);
+    }
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ output */
+
+static void print_result(const orbit_args *a, const stride_map *c, const shoot_result *r,
+                         double delta, int coarse_steps, double speed)
+{
+    if (a->json) {
+        printf("{\"gait\": ");
+        cli_json_string(stdout, a->gait);
+        printf(", \"converged\": true, \"residual\": ");
+        cli_json_number(stdout, r->residual);
+        printf(", \"phase_residual\": ");
+        cli_json_number(stdout, r->phase_residual);
+        printf(", \"tolerance\": ");
+        cli_json_number(stdout, a->tol);
+        printf(", \"strides\": %d, \"period\": %.12g, \"mean_speed\": ", c->strides,
+               r->period);
+        cli_json_number(stdout, speed);
+        printf(", \"dimension\": %d, \"segments\": %d, \"cuts\": [", r->n, c->m);
+        for (int k = 0; k <= c->m; k++)
+            printf("%s%.6g", k ? ", " : "", c->cut[k]);
+        printf("], \"segment_dimensions\": [");
+        for (int k = 0; k < c->m; k++)
+            printf("%s%d", k ? ", " : "", c->dim[k]);
+        printf("], \"section_height\": ");
+        cli_json_number(stdout, c->section_height);
+        printf(", \"section_before_touchdown\": %.6g", delta);
+        printf(", \"accuracy\": %.3g, \"coarse_accuracy\": %.3g", a->accuracy, a->coarse_accuracy);
+        printf(", \"newton_steps_coarse\": %d, \"newton_steps_fine\": %d, \"fd_step\": %.3g",
+               coarse_steps, r->iterations, a->fd_step);
+        printf(", \"multipliers\": [");
+        for (int j = 0; j < r->n; j++)
+            printf("%s[%.9g, %.9g]", j ? ", " : "", r->re[j], r->im[j]);
+        printf("], \"moduli\": [");
+        for (int j = 0; j < r->n; j++)
+            printf("%s%.9g", j ? ", " : "", hypot(r->re[j], r->im[j]));
+        printf("], \"trivial_index\": %d, \"trivial_multiplier\": [%.9g, %.9g]", r->trivial,
+               r->re[r->trivial], r->im[r->trivial]);
+        printf(", \"trivial_alignment\": %.9g, \"max_modulus\": %.9g, \"stable\": %s}\n",
+               r->alignment, r->max_modulus, r->max_modulus < 1.0 ? "true" : "false");
+        return;
+    }
+    printf("%s: periodic orbit by multiple shooting\n", a->gait);
+    printf("  residual %.3e (tolerance %.1e; state units m, rad, m/s, rad/s, s), phase %.1e\n",
+           r->residual, a->tol, r->phase_residual);
+    printf("  period %.9f s (%d stride%s), mean speed %.6f m/s\n", r->period, c->strides,
+           c->strides == 2 ? "s" : "", speed);
+    printf("  %d segments, state dimension %d at the section (hind1 foot %.3f mm above the\n"
+           "  ground, %.1f ms before touchdown on the reference pass)\n",
+           c->m, r->n, 1e3 * c->section_height, 1e3 * delta);
+    printf("  Newton steps: %d at accuracy %.0e, %d at %.0e\n", coarse_steps, a->coarse_accuracy,
+           r->iterations, a->accuracy);
+    printf("  Floquet multipliers, largest modulus first (* trivial: flow direction, "
+           "alignment %.6f):\n", r->alignment);
+    for (int j = 0; j < r->n; j++) {
+        double mod = hypot(r->re[j], r->im[j]);
+        /* Fixed point for the ones that matter, exponents for the tiny rest. */
+        if (mod >= 1e-3)
+            printf("   %c %2d  %+.6f %+.6fi  |%.6f|\n", j == r->trivial ? '*' : ' ', j + 1,
+                   r->re[j], r->im[j], mod);
+        else
+            printf("   %c %2d  %+.2e %+.2ei  |%.2e|\n", j == r->trivial ? '*' : ' ', j + 1,
+                   r->re[j], r->im[j], mod);
+    }
+    printf("  max_modulus %.6f: %s\n", r->max_modulus,
+           r->max_modulus < 1.0 ? "stable" : "NOT stable");
+}
+
+static int write_start(const orbit_args *a, const horse_config *cfg, const stride_map *c,
+                       const double *x0, const shoot_result *r, int argc, char **argv)
+{
+    horse_config out = *cfg;
+    horse_state s;
+    stride_map_unpack(&c->tmpl[0], x0, &s);
+    stride_map_normalize(&s, 0.0);
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s.ctrl.phase[l] == PHASE_STANCE && c->tmpl[0].ctrl.t_off[l] >= 0.0) {
+            /* At t = 0 its t_off would be negative, which means "in the ground". */
+            fprintf(stderr, "horse orbit: %s: cannot write a start: the %s foot is in its "
+                            "lift-off debounce on the section\n", a->write_start,
+                    control_limb_name(l));
+            return HORSE_EXIT_FAILURE;
+        }
+    out.state_given = 1;
+    out.state = s;
+    char comment[2048];
+    int w = snprintf(comment, sizeof comment,
+                     "A start on the limit cycle of %s, written by horse orbit:\n"
+                     "command line: horse",
+                     a->gait);
+    for (int i = 0; i < argc && w > 0 && (size_t)w < sizeof comment; i++)
+        w += snprintf(comment + w, sizeof comment - (size_t)w, " %s", argv[i]);
+    if (w > 0 && (size_t)w < sizeof comment)
+        snprintf(comment + w, sizeof comment - (size_t)w,
+                 "\nperiod %.9f s, residual %.2e at integrator accuracy %g, max |multiplier| "
+                 "%.6f.\n[state] is the orbit on its section (hind1 foot %.3f mm above the "
+                 "ground, before\nhind1 retracts) at t = 0; a run at the default accuracy "
+                 "leaves it by the\nintegration error.",
+                 r->period, r->residual, a->accuracy, r->max_modulus, 1e3 * c->section_height);
+    char err[1200];
+    if (gait_file_write(a->write_start, &out, comment, err, sizeof err) != GAIT_OK) {
+        fprintf(stderr, "horse orbit: %s\n", err);
+        return HORSE_EXIT_FAILURE;
+    }
+    return HORSE_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ main */
+
+/* A converged orbit: what cmd_orbit prints and writes. */
+typedef struct orbit_solution {
+    stride_map c;
+    double x[MAX_CUTS * SHOOT_MAX_DIM];
+    shoot_result res;
+    double delta;                /* s, section to hind1 touchdown on the reference pass */
+    double speed;                /* m/s, mean over one period */
+    int coarse_steps;
+} orbit_solution;
+
+
+/* The reference pass and the two shooting stages; an exit status, with the
+ * message printed. */
+static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *sol)
+{
+    /* Three simulators: the gait's own accuracy for the transient, and the
+     * two shooting stages. */
+    horse_config fine = stride_map_at_accuracy(cfg, a->accuracy);
+    horse_config coarse = stride_map_at_accuracy(cfg, a->coarse_accuracy);
+    char err[512];
+    int rc;
+    horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
+    horse_sim *sim_coarse = sim_fine ? horse_sim_create(&coarse, err, sizeof err) : NULL;
+    horse_sim *sim_fast = sim_coarse ? horse_sim_create(cfg, err, sizeof err) : NULL;
+    stride_map *c = &sol->c;
+    double *x = sol->x;
+    shoot_result *res = &sol->res;
+    shoot_jacobian *J = NULL;
+    double period = 0;
+    if (!sim_fast) {
+        fprintf(stderr, "horse orbit: %s: %s\n", a->gait, err);
+        rc = HORSE_EXIT_BAD_INPUT;
+        goto done;
+    }
+    memset(c, 0, sizeof *c);
+    c->m = a->segments;
+    c->strides = a->strides;
+    c->sim = sim_coarse;
+    rc = stride_map_reference(c, sim_fast, a->transient, a->average, x, &period, &sol->delta);
+    if (rc != HORSE_EXIT_OK) {
+        fprintf(stderr, "horse orbit: %s\n", c->err);
+        goto done;
+    }
+
+    shoot_problem p = stride_map_problem(c);
+    J = shoot_jacobian_new(&p);
+    if (!J) {
+        fprintf(stderr, "horse orbit: out of memory\n");
+        rc = HORSE_EXIT_FAILURE;
+        goto done;
+    }
+    /* Stage 1, coarse: cheap Jacobians, central differences above the
+     * integrator's noise. */
+    shoot_options o;
+    shoot_default_options(&o);
+    o.log = a->verbose ? stderr : NULL;
+    o.tol = fmax(a->tol, 1e-6);
+    o.max_iter = a->max_iter;
+    o.fd_step = o.fd_time = 1e-5;
+    o.final_jacobian = 0;
+    if (a->verbose)
+        fprintf(stderr, "horse orbit: stage 1, accuracy %g\n", a->coarse_accuracy);
+    if (shoot_solve(&p, &o, J, x, &period, res)) {
+        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
+        fprintf(stderr, "horse orbit: %s: no periodic orbit at accuracy %g: %s\n", a->gait,
+                a->coarse_accuracy, res->message);
+        goto done;
+    }
+    sol->coarse_steps = res->iterations;
+    if (a->verbose)
+        fprintf(stderr, "horse orbit: stage 1 multipliers (Jacobian at accuracy %g, step 1e-5, "
+                        "not at the final orbit): max_modulus %.6f, leading %+.6f %+.6fi\n",
+                a->coarse_accuracy, res->max_modulus, res->re[res->trivial == 0 ? 1 : 0],
+                res->im[res->trivial == 0 ? 1 : 0]);
+    /* Stage 2, fine: chord steps on the coarse Jacobian, then the
+     * multipliers from a Jacobian at the converged orbit. */
+    c->sim = sim_fine;
+    o.tol = a->tol;
+    o.fd_step = o.fd_time = a->fd_step;
+    o.central = 1;
+    o.stall_ratio = 0.5;
+    o.final_jacobian = 1;
+    if (a->verbose)
+        fprintf(stderr, "horse orbit: stage 2, accuracy %g\n", a->accuracy);
+    if (shoot_solve(&p, &o, J, x, &period, res)) {
+        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
+        fprintf(stderr, "horse orbit: %s: no periodic orbit to %g at accuracy %g: %s\n", a->gait,
+                a->tol, a->accuracy, res->message);
+        goto done;
+    }
+    sol->speed = stride_map_mean_speed(c, sim_fine, x, period);
+    rc = HORSE_EXIT_OK;
+done:
+    c->sim = NULL;
+    shoot_jacobian_free(J);
+    horse_sim_destroy(sim_fast);
+    horse_sim_destroy(sim_coarse);
+    horse_sim_destroy(sim_fine);
+    return rc;
+}
+
+/* A gait's checks (gait file or cli_load_config's rules) before shooting. */
+static int autonomous_gallop(const char *gait, const horse_config *cfg)
+{
+    if (cfg->sim.drive != DRIVE_GALLOP) {
+        fprintf(stderr, "horse orbit: %s: sim.drive must be gallop\n", gait);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    if (cfg->ground.change_time >= 0) {
+        fprintf(stderr, "horse orbit: %s: ground.change_time is set, so the run is not "
+                        "autonomous and has no periodic orbit\n", gait);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    return HORSE_EXIT_OK;
+}
+
+int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy,
+                      double *max_modulus)
+{
+    static orbit_solution sol;
+    orbit_args a;
+    default_args(&a);
+    a.gait = gait;
+    a.accuracy = accuracy;
+    /* From 6.4 m/s the gaits circle an unstable cycle (docs/orbit.md): one
+     * stride is too far from it for Newton, the mean of 40 is near enough,
+     * and at 6.4 m/s only with 16 segments. */
+    a.transient = ORBIT_REGRESS_TRANSIENT;
+    a.average = ORBIT_REGRESS_AVERAGE;
+    a.segments = ORBIT_REGRESS_SEGMENTS;
+    a.coarse_accuracy = fmax(accuracy, 1e-8);
+    /* The residual reaches about 20 times the accuracy (docs/orbit.md): at
+     * 1e-9 the default 1e-8 is out of reach. */
+    a.tol = fmax(a.tol, 100 * accuracy);
+    int rc = autonomous_gallop(gait, cfg);
+    if (rc == HORSE_EXIT_OK)
+        rc = solve(&a, cfg, &sol);
+    /* Where that fails (on the soft-neck table Newton stalled just above the
+     * tolerance at 7.2 and 7.6 m/s), the same start with horse orbit's 8
+     * segments, then horse orbit's own start: one stride after 20 s. The
+     * cycle is the same one. */
+    orbit_args d;
+    default_args(&d);
+    for (int k = 0; k < 2 && rc == HORSE_EXIT_FAILURE; k++) {
+        a.segments = d.segments;
+        if (k == 1) {
+            a.transient = d.transient;
+            a.average = d.average;
+        }
+        fprintf(stderr, "horse regress: %s: again from the mean of %d stride(s) after %g s, "
+                        "%d segments\n", gait, a.average, a.transient, a.segments);
+        rc = solve(&a, cfg, &sol);
+    }
+    *max_modulus = rc == HORSE_EXIT_OK ? sol.res.max_modulus : NAN;
+    return rc;
+}
+
+int cmd_orbit(int argc, char **argv)
+{
+    orbit_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != HORSE_EXIT_OK)
+        return rc;
+    if (a.help) {
+        usage_orbit(stdout);
+        return HORSE_EXIT_OK;
+    }
+    horse_config cfg;
+    rc = cli_load_config("orbit", a.gait, a.sets, a.n_sets, 0, &cfg);
+    if (rc)
+        return rc;
+    if (cli_check_output("orbit", NULL, 0, NULL, a.write_start))
+        return HORSE_EXIT_BAD_INPUT;
+    rc = autonomous_gallop(a.gait, &cfg);
+    if (rc)
+        return rc;
+    interrupt_install();
+
+    if (a.follow) {
+        horse_config fine = stride_map_at_accuracy(&cfg, a.accuracy);
+        char err[512];
+        horse_sim *sim = horse_sim_create(&fine, err, sizeof err);
+        if (!sim) {
+            fprintf(stderr, "horse orbit: %s: %s\n", a.gait, err);
+            return HORSE_EXIT_BAD_INPUT;
+        }
+        rc = follow(&a, sim);
+        horse_sim_destroy(sim);
+        return rc;
+    }
+    static orbit_solution sol;
+    rc = solve(&a, &cfg, &sol);
+    if (rc != HORSE_EXIT_OK)
+        return rc;
+    if (a.write_start) {
+        rc = write_start(&a, &cfg, &sol.c, sol.x, &sol.res, argc, argv);
+        if (rc != HORSE_EXIT_OK)
+            return rc;
+    }
+    print_result(&a, &sol.c, &sol.res, sol.delta, sol.coarse_steps, sol.speed);
+    return sol.res.max_modulus < 1.0 ? HORSE_EXIT_OK : HORSE_EXIT_UNSTABLE;
+}
