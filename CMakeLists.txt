@@ -122,7 +122,8 @@ add_library(horse_analysis STATIC
     experiments/lib/csv_read.c
     experiments/lib/gait_metrics.c
     experiments/lib/contact_metrics.c
-    experiments/lib/stride_map.c)
+    experiments/lib/stride_map.c
+    experiments/lib/orbit_core.c)
 target_include_directories(horse_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/lib)
 target_link_libraries(horse_analysis PUBLIC horse_model horse_shooting PkgConfig::INIH PkgConfig::GSL
     Threads::Threads m)

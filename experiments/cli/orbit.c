@@ -15,7 +15,7 @@
 #include "options.h"
 #include "horse.h"
 #include "interrupt.h"
-#include "orbit.h"
+#include "orbit_core.h"
 #include "shooting.h"
 #include "stride_map.h"
 
@@ -32,6 +32,7 @@ typedef struct orbit_args {
     int segments, max_iter, follow, fit_from, average, strides;
     double tol, accuracy, coarse_accuracy, transient, fd_step;
     int json, verbose, help;
+    orbit_options o;             /* the library's defaults (default_args) */
 } orbit_args;
 
 #define ARG(field) offsetof(orbit_args, field)
@@ -138,19 +139,36 @@ void usage_orbit(FILE *f)
 static void default_args(orbit_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->segments = 8;
-    a->max_iter = 10;
+    orbit_default_options(&a->o);
+    a->segments = a->o.segments;
+    a->max_iter = a->o.max_iter;
     a->fit_from = 1;
-    a->average = 1;
-    a->strides = 1;
-    a->tol = 1e-8;
-    a->accuracy = ORBIT_ACCURACY;
-    a->coarse_accuracy = 1e-8;
-    a->transient = 20.0;
-    /* 1e-5, not smaller: the return map has kinks (see docs/orbit.md); at
-     * 1e-6 the dominant multiplier came out 0.01 below what simulated
-     * disturbances show, at 1e-5 it matched them. */
-    a->fd_step = 1e-5;
+    a->average = a->o.average;
+    a->strides = a->o.strides;
+    a->tol = a->o.tol;
+    a->accuracy = a->o.accuracy;
+    a->coarse_accuracy = a->o.coarse_accuracy;
+    a->transient = a->o.transient;
+    a->fd_step = a->o.fd_step;
+}
+
+/* The shooting's options from the command line's. */
+static orbit_options options_of(const orbit_args *a)
+{
+    orbit_options o = a->o;
+    o.gait = a->gait;
+    o.segments = a->segments;
+    o.max_iter = a->max_iter;
+    o.average = a->average;
+    o.strides = a->strides;
+    o.tol = a->tol;
+    o.accuracy = a->accuracy;
+    o.coarse_accuracy = a->coarse_accuracy;
+    o.transient = a->transient;
+    o.fd_step = a->fd_step;
+    o.log = a->verbose ? stderr : NULL;
+    o.name = "horse orbit";
+    return o;
 }
 
 static int parse_args(int argc, char **argv, orbit_args *a)
@@ -384,163 +402,6 @@ static int write_start(const orbit_args *a, const horse_config *cfg, const strid
 
 /* ------------------------------------------------------------ main */
 
-/* A converged orbit: what cmd_orbit prints and writes. */
-typedef struct orbit_solution {
-    stride_map c;
-    double x[MAX_CUTS * SHOOT_MAX_DIM];
-    shoot_result res;
-    double delta;                /* s, section to hind1 touchdown on the reference pass */
-    double speed;                /* m/s, mean over one period */
-    int coarse_steps;
-} orbit_solution;
-
-
-/* The reference pass and the two shooting stages; an exit status, with the
- * message printed. */
-static int solve(const orbit_args *a, const horse_config *cfg, orbit_solution *sol)
-{
-    /* Three simulators: the gait's own accuracy for the transient, and the
-     * two shooting stages. */
-    horse_config fine = stride_map_at_accuracy(cfg, a->accuracy);
-    horse_config coarse = stride_map_at_accuracy(cfg, a->coarse_accuracy);
-    char err[512];
-    int rc;
-    horse_sim *sim_fine = horse_sim_create(&fine, err, sizeof err);
-    horse_sim *sim_coarse = sim_fine ? horse_sim_create(&coarse, err, sizeof err) : NULL;
-    horse_sim *sim_fast = sim_coarse ? horse_sim_create(cfg, err, sizeof err) : NULL;
-    stride_map *c = &sol->c;
-    double *x = sol->x;
-    shoot_result *res = &sol->res;
-    shoot_jacobian *J = NULL;
-    double period = 0;
-    if (!sim_fast) {
-        fprintf(stderr, "horse orbit: %s: %s\n", a->gait, err);
-        rc = HORSE_EXIT_BAD_INPUT;
-        goto done;
-    }
-    memset(c, 0, sizeof *c);
-    c->m = a->segments;
-    c->strides = a->strides;
-    c->sim = sim_coarse;
-    rc = stride_map_reference(c, sim_fast, a->transient, a->average, x, &period, &sol->delta);
-    if (rc != HORSE_EXIT_OK) {
-        fprintf(stderr, "horse orbit: %s\n", c->err);
-        goto done;
-    }
-
-    shoot_problem p = stride_map_problem(c);
-    J = shoot_jacobian_new(&p);
-    if (!J) {
-        fprintf(stderr, "horse orbit: out of memory\n");
-        rc = HORSE_EXIT_FAILURE;
-        goto done;
-    }
-    /* Stage 1, coarse: cheap Jacobians, central differences above the
-     * integrator's noise. */
-    shoot_options o;
-    shoot_default_options(&o);
-    o.log = a->verbose ? stderr : NULL;
-    o.tol = fmax(a->tol, 1e-6);
-    o.max_iter = a->max_iter;
-    o.fd_step = o.fd_time = 1e-5;
-    o.final_jacobian = 0;
-    if (a->verbose)
-        fprintf(stderr, "horse orbit: stage 1, accuracy %g\n", a->coarse_accuracy);
-    if (shoot_solve(&p, &o, J, x, &period, res)) {
-        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
-        fprintf(stderr, "horse orbit: %s: no periodic orbit at accuracy %g: %s\n", a->gait,
-                a->coarse_accuracy, res->message);
-        goto done;
-    }
-    sol->coarse_steps = res->iterations;
-    if (a->verbose)
-        fprintf(stderr, "horse orbit: stage 1 multipliers (Jacobian at accuracy %g, step 1e-5, "
-                        "not at the final orbit): max_modulus %.6f, leading %+.6f %+.6fi\n",
-                a->coarse_accuracy, res->max_modulus, res->re[res->trivial == 0 ? 1 : 0],
-                res->im[res->trivial == 0 ? 1 : 0]);
-    /* Stage 2, fine: chord steps on the coarse Jacobian, then the
-     * multipliers from a Jacobian at the converged orbit. */
-    c->sim = sim_fine;
-    o.tol = a->tol;
-    o.fd_step = o.fd_time = a->fd_step;
-    o.central = 1;
-    o.stall_ratio = 0.5;
-    o.final_jacobian = 1;
-    if (a->verbose)
-        fprintf(stderr, "horse orbit: stage 2, accuracy %g\n", a->accuracy);
-    if (shoot_solve(&p, &o, J, x, &period, res)) {
-        rc = interrupt_signal() ? 128 + interrupt_signal() : HORSE_EXIT_FAILURE;
-        fprintf(stderr, "horse orbit: %s: no periodic orbit to %g at accuracy %g: %s\n", a->gait,
-                a->tol, a->accuracy, res->message);
-        goto done;
-    }
-    sol->speed = stride_map_mean_speed(c, sim_fine, x, period);
-    rc = HORSE_EXIT_OK;
-done:
-    c->sim = NULL;
-    shoot_jacobian_free(J);
-    horse_sim_destroy(sim_fast);
-    horse_sim_destroy(sim_coarse);
-    horse_sim_destroy(sim_fine);
-    return rc;
-}
-
-/* A gait's checks (gait file or cli_load_config's rules) before shooting. */
-static int autonomous_gallop(const char *gait, const horse_config *cfg)
-{
-    if (cfg->sim.drive != DRIVE_GALLOP) {
-        fprintf(stderr, "horse orbit: %s: sim.drive must be gallop\n", gait);
-        return HORSE_EXIT_BAD_INPUT;
-    }
-    if (cfg->ground.change_time >= 0) {
-        fprintf(stderr, "horse orbit: %s: ground.change_time is set, so the run is not "
-                        "autonomous and has no periodic orbit\n", gait);
-        return HORSE_EXIT_BAD_INPUT;
-    }
-    return HORSE_EXIT_OK;
-}
-
-int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy,
-                      double *max_modulus)
-{
-    static orbit_solution sol;
-    orbit_args a;
-    default_args(&a);
-    a.gait = gait;
-    a.accuracy = accuracy;
-    /* From 6.4 m/s the gaits circle an unstable cycle (docs/orbit.md): one
-     * stride is too far from it for Newton, the mean of 40 is near enough,
-     * and at 6.4 m/s only with 16 segments. */
-    a.transient = ORBIT_REGRESS_TRANSIENT;
-    a.average = ORBIT_REGRESS_AVERAGE;
-    a.segments = ORBIT_REGRESS_SEGMENTS;
-    a.coarse_accuracy = fmax(accuracy, 1e-8);
-    /* The residual reaches about 20 times the accuracy (docs/orbit.md): at
-     * 1e-9 the default 1e-8 is out of reach. */
-    a.tol = fmax(a.tol, 100 * accuracy);
-    int rc = autonomous_gallop(gait, cfg);
-    if (rc == HORSE_EXIT_OK)
-        rc = solve(&a, cfg, &sol);
-    /* Where that fails (on the soft-neck table Newton stalled just above the
-     * tolerance at 7.2 and 7.6 m/s), the same start with horse orbit's 8
-     * segments, then horse orbit's own start: one stride after 20 s. The
-     * cycle is the same one. */
-    orbit_args d;
-    default_args(&d);
-    for (int k = 0; k < 2 && rc == HORSE_EXIT_FAILURE; k++) {
-        a.segments = d.segments;
-        if (k == 1) {
-            a.transient = d.transient;
-            a.average = d.average;
-        }
-        fprintf(stderr, "horse regress: %s: again from the mean of %d stride(s) after %g s, "
-                        "%d segments\n", gait, a.average, a.transient, a.segments);
-        rc = solve(&a, cfg, &sol);
-    }
-    *max_modulus = rc == HORSE_EXIT_OK ? sol.res.max_modulus : NAN;
-    return rc;
-}
-
 int cmd_orbit(int argc, char **argv)
 {
     orbit_args a;
@@ -557,9 +418,12 @@ int cmd_orbit(int argc, char **argv)
         return rc;
     if (cli_check_output("orbit", NULL, 0, NULL, a.write_start))
         return HORSE_EXIT_BAD_INPUT;
-    rc = autonomous_gallop(a.gait, &cfg);
-    if (rc)
+    char msg[1024];
+    rc = orbit_check_autonomous(&cfg, msg, sizeof msg);
+    if (rc) {
+        fprintf(stderr, "horse orbit: %s: %s\n", a.gait, msg);
         return rc;
+    }
     interrupt_install();
 
     if (a.follow) {
@@ -575,9 +439,12 @@ int cmd_orbit(int argc, char **argv)
         return rc;
     }
     static orbit_solution sol;
-    rc = solve(&a, &cfg, &sol);
-    if (rc != HORSE_EXIT_OK)
+    orbit_options o = options_of(&a);
+    rc = orbit_solve(&o, &cfg, &sol, msg, sizeof msg);
+    if (rc != HORSE_EXIT_OK) {
+        fprintf(stderr, "horse orbit: %s\n", msg);
         return rc;
+    }
     if (a.write_start) {
         rc = write_start(&a, &cfg, &sol.c, sol.x, &sol.res, argc, argv);
         if (rc != HORSE_EXIT_OK)

@@ -41,7 +41,7 @@
 #include "csv_read.h"
 #include "gait_metrics.h"
 #include "interrupt.h"
-#include "orbit.h"
+#include "orbit_core.h"
 #include "options.h"
 #include "out_file.h"
 
@@ -220,6 +220,49 @@ static void tighter(const horse_config *c, horse_config *t)
         t->sim.fixed_step = 0.5 * c->sim.fixed_step;
     else
         t->sim.accuracy = 0.1 * c->sim.accuracy;
+}
+
+/* The largest non-trivial Floquet multiplier modulus of the gait's period-1
+ * limit cycle: horse orbit's max_modulus with --transient 40 --average 40
+ * --segments 16 and otherwise its defaults, the final shooting stage at
+ * integrator accuracy ACCURACY (horse orbit's default: 1e-10). Returns an
+ * exit status (0: converged, stable or not), with the messages printed
+ * naming GAIT. */
+static int orbit_max_modulus(const char *gait, const horse_config *cfg, double accuracy,
+                             double *max_modulus)
+{
+    static orbit_solution sol;
+    orbit_options a;
+    orbit_regress_options(&a, gait, accuracy);
+    char msg[1024];
+    int rc = orbit_check_autonomous(cfg, msg, sizeof msg);
+    if (rc != HORSE_EXIT_OK) {
+        fprintf(stderr, "horse orbit: %s: %s\n", gait, msg);
+    } else {
+        rc = orbit_solve(&a, cfg, &sol, msg, sizeof msg);
+        if (rc != HORSE_EXIT_OK)
+            fprintf(stderr, "horse orbit: %s\n", msg);
+    }
+    /* Where that fails (on the soft-neck table Newton stalled just above the
+     * tolerance at 7.2 and 7.6 m/s), the same start with horse orbit's 8
+     * segments, then horse orbit's own start: one stride after 20 s. The
+     * cycle is the same one. */
+    orbit_options d;
+    orbit_default_options(&d);
+    for (int k = 0; k < 2 && rc == HORSE_EXIT_FAILURE; k++) {
+        a.segments = d.segments;
+        if (k == 1) {
+            a.transient = d.transient;
+            a.average = d.average;
+        }
+        fprintf(stderr, "horse regress: %s: again from the mean of %d stride(s) after %g s, "
+                        "%d segments\n", gait, a.average, a.transient, a.segments);
+        rc = orbit_solve(&a, cfg, &sol, msg, sizeof msg);
+        if (rc != HORSE_EXIT_OK)
+            fprintf(stderr, "horse orbit: %s\n", msg);
+    }
+    *max_modulus = rc == HORSE_EXIT_OK ? sol.res.max_modulus : NAN;
+    return rc;
 }
 
 /* Runs one gait, and with ORBIT_ACC > 0 finds its limit cycle at that

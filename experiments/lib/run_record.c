@@ -5,11 +5,12 @@
 
 #include <math.h>
 #include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "status.h"
 #include "interrupt.h"
+#include "status.h"
 
 int run_record_init(run_record *r, int keep_samples)
 {

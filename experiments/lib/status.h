@@ -9,6 +9,7 @@
 enum analysis_status {
     ANALYSIS_OK = 0,
     ANALYSIS_FAILED = 1,         /* the model could not be built, the integrator failed, memory */
+    ANALYSIS_BAD_INPUT = 2,      /* a gait the model rejects or the analysis does not apply to */
     ANALYSIS_FELL = 3            /* the horse fell */
 };
 
