@@ -86,7 +86,7 @@ declare -A KNOWN=(
     [onset_fore2]="fore2 starts retracting when fore1 passes the perpendicular to the body (the paper's trigger); as a fraction of the time between the fore footfalls that is 67-71 % up to 6.4 m/s, inside the band, and 45-46 % at 6.8-7.8 m/s, below it, where the fore2 aerial targets of the widened range (1.04-1.10 rad) put the fore2 foot further forward so that it lands later"
     [touchdown]="on the no-slip ground of the gait table the feet do not meet it at its speed: from 6.0 m/s hind1 lands moving forward at 3-5 m/s, and fore1 at 1.6-2.8 m/s at every speed (table_touchdown): hind1 starts retracting a few ms before it lands, and eq. 2 holds a fore foot at V_target_fore < U, so that it lands moving forward at about U - V_target_fore cos(angle)"
     [friction]="the no-slip ground supplies whatever horizontal force the legs ask for, up to 2-6 times the vertical force, at the impact of touchdown and at lift-off"
-    [friction_table]="the friction table is not complete: its searches (experiments/scripts/gaits_friction.sh, about 1-2 minutes a generation on one core) have found gaits at the speeds it lists only"
+    [friction_table]="the friction table is not complete: its searches (experiments/scripts/gaits_friction.sh, 1-3 minutes a generation on the 2-core Xeon) have found gaits at the speeds it lists only; at 6.8 m/s the fore1 foot still lands at about 1.5 m/s along the ground (docs/search.md)"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at every speed but 7.8 m/s: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
@@ -350,7 +350,9 @@ f_missing=()
 for u in $PAPER_SPEEDS; do
     if [ -f "$friction_dir/gallop-$u.ini" ]; then f_present+=("$u"); else f_missing+=("$u"); fi
 done
-if [ ${#f_present[@]} -gt 0 ]; then
+if [ ${#f_present[@]} -eq 0 ]; then
+    record friction_table FAIL "no friction gait yet in $friction_dir at any of the paper's nine speeds"
+else
     if [ ${#f_missing[@]} -eq 0 ]; then
         record friction_table PASS "a friction gait at each of the paper's nine speeds"
     else
