@@ -362,19 +362,25 @@ static void bench_extra_print(FILE *f, const bench_extra *x)
         fprintf(f, "%-26s %14.1f\n", "figures_wall_s", x->figures_wall);
 }
 
+/* The four gait numbers both engines' results end with, then the closing brace. */
+static void gait_numbers_json(FILE *f, double frequency, double speed, double contact, double apex)
+{
+    cli_json_number(f, frequency);
+    fputs(", \"mean_speed_m_per_s\": ", f);
+    cli_json_number(f, speed);
+    fputs(", \"contact_time_s\": ", f);
+    cli_json_number(f, contact);
+    fputs(", \"apex_height_m\": ", f);
+    cli_json_number(f, apex);
+    fputc('}', f);
+}
+
 static void bench_metrics_json(FILE *f, const char *key, double wall, const gait_metrics *m)
 {
     fprintf(f, ",\n   \"%s\": {\"wall_s\": ", key);
     cli_json_number(f, wall);
     fprintf(f, ", \"evals\": %ld, \"stride_frequency_hz\": ", m->result.realizations);
-    cli_json_number(f, m->stride_frequency);
-    fputs(", \"mean_speed_m_per_s\": ", f);
-    cli_json_number(f, m->mean_speed);
-    fputs(", \"contact_time_s\": ", f);
-    cli_json_number(f, m->contact_time);
-    fputs(", \"apex_height_m\": ", f);
-    cli_json_number(f, m->apex_height);
-    fputc('}', f);
+    gait_numbers_json(f, m->stride_frequency, m->mean_speed, m->contact_time, m->apex_height);
 }
 
 /* The fields of these measurements, each after a comma (null if not run). */
@@ -552,14 +558,7 @@ static void bench_mj_json_metrics(FILE *f, const char *key, double wall, const b
     cli_json_number(f, wall);
     fprintf(f, ", \"strides\": %d, \"clean\": %d, \"status\": \"%s\", \"stride_frequency_hz\": ",
             m->strides, m->clean, horse_status_name(m->status));
-    cli_json_number(f, m->stride_frequency);
-    fputs(", \"mean_speed_m_per_s\": ", f);
-    cli_json_number(f, m->mean_speed);
-    fputs(", \"contact_time_s\": ", f);
-    cli_json_number(f, m->contact_time);
-    fputs(", \"apex_height_m\": ", f);
-    cli_json_number(f, m->apex_height);
-    fputc('}', f);
+    gait_numbers_json(f, m->stride_frequency, m->mean_speed, m->contact_time, m->apex_height);
 }
 
 /* The fields of this comparison, after a comma (the ratio null without MuJoCo). */
