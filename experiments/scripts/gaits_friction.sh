@@ -104,17 +104,14 @@ pass_fn=passes_friction
 # outward from CHAIN_START, each speed from its neighbour, as the soft-neck one did.
 chain_start=${CHAIN_START:-6.8}
 nearest_friction_gait() {
-    local v best="" bestd=""
+    local f
     for f in "$dir"/gallop-*.ini; do
-        [ -f "$f" ] || continue
-        v=${f##*/gallop-}; v=${v%.ini}
-        best=$(awk -v u="$1" -v v="$v" -v s="$chain_start" -v b="$best" -v bd="$bestd" -v f="$f" 'BEGIN {
-            lo = u < s ? u : s; hi = u < s ? s : u
-            d = v - u; if (d < 0) d = -d
-            if (v != u && v >= lo && v <= hi && (bd == "" || d < bd)) print f " " d; else if (b != "") print b " " bd }')
-        bestd=${best#* }; best=${best% *}
-    done
-    echo "$best"
+        [ -f "$f" ] && echo "$f"
+    done | awk -v u="$1" -v s="$chain_start" '
+        { v = $0; sub(/.*gallop-/, "", v); sub(/[.]ini$/, "", v); v += 0
+          lo = u < s ? u : s; hi = u < s ? s : u; d = v > u ? v - u : u - v
+          if (v != u && v >= lo && v <= hi && (best == "" || d < bd)) { best = $0; bd = d } }
+        END { if (best != "") print best }'
 }
 
 status=0
