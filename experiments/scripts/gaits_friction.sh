@@ -106,7 +106,7 @@ chain_start=${CHAIN_START:-6.8}
 nearest_friction_gait() {
     local f
     for f in "$dir"/gallop-*.ini; do
-        [ -f "$f" ] && echo "$f"
+        if [ -f "$f" ]; then echo "$f"; fi   # an empty table must not fail the pipe
     done | awk -v u="$1" -v s="$chain_start" '
         { v = $0; sub(/.*gallop-/, "", v); sub(/[.]ini$/, "", v); v += 0
           lo = u < s ? u : s; hi = u < s ? s : u; d = v > u ? v - u : u - v
