@@ -15,8 +15,8 @@ void control_default_params(horse_control_params *p)
     /* Eq. 2 gains and clip: prototype values that galloped (feasibility study). */
     p->gv_hind = 79.4;
     p->gv_fore = 600.0;
-    p->retract_v_offset_hind = 0.0; /* the paper: one target, retraction to lift-off */
-    p->retract_v_offset_fore = 0.0;
+    for (int i = 0; i < LIMB_COUNT; i++)
+        p->retract_v_offset[i] = 0.0; /* the paper: one target, retraction to lift-off */
     p->hip_torque_limit = 451.0;
     p->swing_kp = 1612.0;
     p->swing_kd = 69.6;
@@ -260,8 +260,8 @@ void control_commands(const horse_control_params *p, const horse_gait *g,
         double torque, force;
         switch (s->phase[i]) {
         case PHASE_RETRACT: {
-            double offset = fore ? p->retract_v_offset_fore : p->retract_v_offset_hind;
-            torque = control_foot_velocity_torque(gv, v_target + offset, l, qd, p->hip_torque_limit);
+            torque = control_foot_velocity_torque(gv, v_target + p->retract_v_offset[i], l, qd,
+                                                  p->hip_torque_limit);
             force = p->land_kp * (p->leg_long_length - l) - p->land_kd * ld;
             break;
         }

@@ -69,9 +69,10 @@ typedef struct horse_control_params {
     /* Eq. 2: torque = -G_v (V_tang - V_target), with V_tang = l * retraction rate. */
     double gv_hind, gv_fore;       /* N s */
     /* m/s added to the eq. 2 target while a limb retracts in the air, before its
-     * foot lands; 0 in the paper (one target from retraction to lift-off). A
-     * departure: a fore foot driven at V_target < U lands moving forward. */
-    double retract_v_offset_hind, retract_v_offset_fore;
+     * foot lands, per limb; 0 in the paper (one target from retraction to
+     * lift-off). A departure: a fore foot driven at V_target < U lands moving
+     * forward, and each limb lands at its own angle (index: enum horse_limb). */
+    double retract_v_offset[LIMB_COUNT];
     double hip_torque_limit;       /* N m, every hip/shoulder torque is clipped to +-this */
 
     /* Aerial PD servos on hips and shoulders (relative to the trunk). */

@@ -814,6 +814,39 @@ static void test_commands_swing_retract_hold(void)
     CHECK_NEAR(c.leg_force[LIMB_HIND1], 20000.0 * (0.75 - 0.6) - 300.0 * 0.2, TOL);
 }
 
+/* A limb's retraction offset (a departure; 0 in the paper) raises its own eq. 2
+ * target while it retracts in the air, and no other limb's, and is gone in stance. */
+static void test_retract_offsets(void)
+{
+    horse_control_params p = test_params();
+    horse_gait g = test_gait();
+    p.retract_v_offset[LIMB_HIND1] = 0.3;
+    p.retract_v_offset[LIMB_HIND2] = 0.0;
+    p.retract_v_offset[LIMB_FORE1] = 1.2;
+    p.retract_v_offset[LIMB_FORE2] = 0.4;
+    horse_control_state s = hand_state(&p, PHASE_RETRACT, PHASE_RETRACT, PHASE_RETRACT, PHASE_RETRACT);
+    horse_sensors in = air_sensors(&p, &g, 1.0);
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        in.leg_length[i] = 0.7;
+        in.limb_rate[i] = -8.0; /* V_tang 5.6 m/s: inside the clip for every target */
+    }
+    horse_commands c;
+    control_commands(&p, &g, &s, &in, &c);
+    CHECK_NEAR(c.hip_torque[LIMB_HIND1], 79.4 * (5.6 - (5.456 + 0.3)), TOL);
+    CHECK_NEAR(c.hip_torque[LIMB_HIND2], 79.4 * (5.6 - 5.456), TOL);
+    CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (5.6 - (4.536 + 1.2)), TOL);
+    CHECK_NEAR(c.hip_torque[LIMB_FORE2], 600.0 * (5.6 - (4.536 + 0.4)), TOL);
+
+    s = hand_state(&p, PHASE_STANCE, PHASE_STANCE, PHASE_STANCE, PHASE_STANCE);
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        in.contact[i] = 1;
+        in.limb_rate[i] = -7.0; /* V_tang 4.9 m/s */
+    }
+    control_commands(&p, &g, &s, &in, &c);
+    CHECK_NEAR(c.hip_torque[LIMB_HIND1], 79.4 * (4.9 - 5.456), TOL);
+    CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (4.9 - 4.536), TOL);
+}
+
 static void test_commands_stance(void)
 {
     horse_control_params p = test_params();
@@ -1073,6 +1106,7 @@ int main(void)
     test_hind1_extend();
     test_foot_velocity_law();
     test_commands_swing_retract_hold();
+    test_retract_offsets();
     test_commands_stance();
     test_back_neck();
     test_stride_sequence();

@@ -65,7 +65,7 @@ mu=${MU:-0.8}
 td_max=${TD_MAX:-1.0}
 slip_max=${SLIP_MAX:-0.01}
 # shellcheck disable=SC2206 # KEY=MIN:MAX words
-departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind=0:1.5 controller.retract_v_offset_fore=0:2.5 controller.k_leg_hind=7000:15000 controller.hip_torque_limit=250:451 controller.gv_fore=300:1500 controller.delay_hind1_to_fore1=0.02:0.06})
+departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind1=0:1.5 controller.retract_v_offset_hind2=0:1.5 controller.retract_v_offset_fore1=0:2.5 controller.retract_v_offset_fore2=0:2.5 controller.k_leg_hind=7000:15000 controller.hip_torque_limit=250:451 controller.gv_fore=300:1500 controller.delay_hind1_to_fore1=0.02:0.06})
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 extra_args=(--touchdown "${TOUCHDOWN:-60}")
