@@ -223,6 +223,12 @@ add_test(NAME test_gaits_paper_neck
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits ${HORSE_PAPER_NECK_SPEEDS})
 set_tests_properties(test_gaits_paper_neck PROPERTIES LABELS "gaits;physics" TIMEOUT 2400)
+# The friction table (experiments/gaits/friction, ground.mu 0.8; its touchdown criteria are
+# the bands f_touchdown and f_friction): every gait it holds passes the same checks.
+add_test(NAME test_gaits_friction
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gaits.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/friction --every)
+set_tests_properties(test_gaits_friction PROPERTIES LABELS "gaits;physics" TIMEOUT 2400)
 
 # Numerical regression: every gait of tests/reference/results.csv (make reference
 # writes it) reproduces its gait metrics and energy residual (and, checked by
@@ -338,3 +344,4 @@ set_tests_properties(test_orbit PROPERTIES COST 330)
 set_tests_properties(test_bands PROPERTIES COST 310)
 set_tests_properties(test_gaits PROPERTIES COST 180)
 set_tests_properties(test_gaits_paper_neck PROPERTIES COST 160)
+set_tests_properties(test_gaits_friction PROPERTIES COST 40)

@@ -7,11 +7,26 @@
 # run and one 60 s `check` run a gait.
 # Usage: test_gaits.sh HORSE_BINARY GAIT_DIR SPEED...  (the speeds of the table,
 # m/s, as in the file names; CMakeLists.txt lists them)
+#    or: test_gaits.sh HORSE_BINARY GAIT_DIR --every  (every gallop-U.ini in GAIT_DIR, for
+# a table that grows as its searches find gaits: the friction table)
 set -u
 horse=$1
 dir=$2
 shift 2
 speeds=("$@")
+if [ "${speeds[*]}" = "--every" ]; then
+    speeds=()
+    for f in "$dir"/gallop-*.ini; do
+        [ -f "$f" ] || continue
+        u=${f##*/gallop-}
+        speeds+=("${u%.ini}")
+    done
+    if [ "${#speeds[@]}" -eq 0 ]; then
+        echo "FAILED: no gallop-U.ini in $dir"
+        exit 1
+    fi
+    echo "test_gaits.sh: the gaits of $dir: ${speeds[*]} m/s"
+fi
 if [ "${#speeds[@]}" -eq 0 ]; then
     echo "test_gaits.sh: no speeds given" >&2
     exit 2
