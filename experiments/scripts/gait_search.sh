@@ -55,14 +55,17 @@ search_until_passes() {
     done
 }
 
-# genes BASE HALF_ANGLE HALF_SPEED: the six per-speed --gene options, a box
-# around BASE's values (angles in rad, target velocities in m/s)
+# genes BASE HALF_ANGLE HALF_SPEED [SHIFT]: the six per-speed --gene options, a box
+# around BASE's values (angles in rad, target velocities in m/s), the target velocities'
+# centred SHIFT m/s (default 0) above BASE's: a base searched at another speed moves its
+# targets with the speed, as horse search moves the base candidate's.
 genes() {
     local k
     for k in hind1_angle hind2_angle fore1_angle fore2_angle; do
         printf -- '--gene\ngait.%s=%s\n' "$k" "$(box "$(value "$k" "$1")" "$2" -1.5 1.5)"
     done
     for k in v_target_hind v_target_fore; do
-        printf -- '--gene\ngait.%s=%s\n' "$k" "$(box "$(value "$k" "$1")" "$3" 0 20)"
+        printf -- '--gene\ngait.%s=%s\n' "$k" \
+            "$(box "$(awk -v v="$(value "$k" "$1")" -v d="${4:-0}" 'BEGIN { printf "%.10g", v + d }')" "$3" 0 20)"
     done
 }

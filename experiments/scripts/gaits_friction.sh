@@ -133,7 +133,8 @@ for u in "${speeds[@]}"; do
         half=(0.12 0.3)
     elif [ -n "$near" ]; then
         base=$near
-        half=(0.08 0.3)
+        # the targets' box moves with the speed from the neighbour's
+        half=(0.08 0.3 "$(value speed "$near" | awk -v u="$u" '{ printf "%.10g", u - $1 }')")
     fi
     set_args=(--set "ground.mu=$mu")
     mapfile -t box_genes < <(genes "$base" "${half[@]}")
