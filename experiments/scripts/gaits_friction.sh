@@ -10,7 +10,8 @@
 # point of a probe grid of horse touchdown runs) where there is one, sets
 # ground.mu with --set, and searches the six per-speed unknowns in a box around
 # that gait's values (angles +-0.15 rad and target velocities +-0.5 m/s around a
-# soft-neck gait, +-0.12 and +-0.3 around a seed, +-0.08 and +-0.3 around a neighbour) with a fitness that also rewards
+# soft-neck gait, +-0.12 and +-0.3 around a seed, +-0.08 and +-0.3 around a neighbour, its targets moved
+# by the difference in speed) with a fitness that also rewards
 # feet that land slowly along the ground and do not slide (--touchdown 200) and a
 # steady stride (--steady 20). DEPARTURES adds genes of parameters the paper fixes;
 # its default: the hind limbs' eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 600],
