@@ -128,6 +128,34 @@ search "$work/s" 2 "resume without --steady" --speed 5.2 --out gait.ini --popula
     --eval-time 4 --seed 7 --generations 2 --resume
 contains "$work/s/err" "--steady 5, not 0" "mismatch names the missing weight"
 
+# --- --touchdown-over: each limb's touchdown speed above V counts, not only the
+# worst limb's. On a friction-table gait, the first generation's candidates do not depend on the fitness,
+# so the base candidate (candidate 0) is the same gait under each: its fitness
+# must fall with V = 0 (u = the sum of the four limbs' speeds, more than the
+# worst one) and rise with V = 20 m/s (u = 0).
+fgait=$(cd "$(dirname "$0")/.." && pwd)/experiments/gaits/friction/gallop-5.2.ini
+td=(--speed 5.2 --out gait.ini --base "$fgait" --population 4 --eval-time 4 --seed 7
+    --generations 1 --touchdown 200 --quiet
+    --gene gait.hind2_angle=0.8:1 --gene gait.fore1_angle=1.1:1.4) # boxes that hold the base's
+search "$work/td" 0 "touchdown search" "${td[@]}"
+search "$work/td0" 0 "touchdown search, --touchdown-over 0" "${td[@]}" --touchdown-over 0
+search "$work/td20" 0 "touchdown search, --touchdown-over 20" "${td[@]}" --touchdown-over 20
+contains "$work/td0/gait.ini.ckpt" "touchdown_over 0x0p+0" "checkpoint records --touchdown-over"
+contains "$work/td20/gait.ini" "--touchdown-over 20 --gene" "reproducing command has --touchdown-over"
+contains "$work/td20/gait.ini" "G's u: the sum over the limbs" "fitness comment names the sum"
+base_fitness() { printf '%.17g' "$(awk '$1 == "candidate" && $2 == 0 { print $3 }' "$1/gait.ini.ckpt")"; }
+f_worst=$(base_fitness "$work/td") f_sum=$(base_fitness "$work/td0") f_none=$(base_fitness "$work/td20")
+if awk -v a="$f_sum" -v b="$f_worst" -v c="$f_none" 'BEGIN { exit !(a < b && b < c) }'; then
+    pass
+else
+    fail "base candidate's fitness: --touchdown-over 0 $f_sum, worst limb $f_worst, --touchdown-over 20 $f_none (expected increasing)"
+fi
+search "$work/td0" 2 "resume with another --touchdown-over" "${td[@]}" --generations 2 --resume \
+    --touchdown-over 0.5
+contains "$work/td0/err" "--touchdown-over 0, not --touchdown-over 0.5" "mismatch names the value"
+search "$work/td0" 2 "resume without --touchdown-over" "${td[@]}" --generations 2 --resume
+contains "$work/td0/err" "not no --touchdown-over" "mismatch names the missing option"
+
 # --- --set: a fixed parameter of the base, kept in the gait, the reproducing
 # command and the checkpoint's fingerprint of the base
 search "$work/set" 0 "search with --set" "${tiny[@]}" --generations 1 \
@@ -155,6 +183,11 @@ search "$work/bad" 2 "bad threads" --speed 5.2 --out gait.ini --threads 0
 search "$work/bad" 2 "bad seed" --speed 5.2 --out gait.ini --seed -1
 search "$work/bad" 2 "bad steadiness weight" --speed 5.2 --out gait.ini --steady -1
 contains "$work/bad/err" "--steady" "bad --steady named"
+search "$work/bad" 2 "--touchdown-over without --touchdown" --speed 5.2 --out gait.ini \
+    --touchdown-over 0.9
+contains "$work/bad/err" "--touchdown-over needs --touchdown" "the missing weight named"
+search "$work/bad" 2 "bad --touchdown-over" --speed 5.2 --out gait.ini --touchdown 1 \
+    --touchdown-over -1
 search "$work/bad" 2 "gene without range" --speed 5.2 --out gait.ini --gene controller.back_target
 search "$work/bad" 2 "gene without colon" --speed 5.2 --out gait.ini --gene controller.back_target=0.1
 search "$work/bad" 2 "gene bad number" --speed 5.2 --out gait.ini --gene controller.back_target=0:x

@@ -47,7 +47,7 @@ typedef struct search_args {
     const char *seed_text;      /* NULL: seed 1 */
     uint64_t seed;
     int threads, population, generations;
-    double eval_time, steady, touchdown;
+    double eval_time, steady, touchdown, touchdown_over;
     opt_list genes;
     const char *sets[CLI_MAX_SETS];
     int n_sets;
@@ -84,6 +84,9 @@ static const opt search_opts[] = {
     { "--touchdown", OPT_NUMBER, ARG(touchdown), 0, 1e4, 0, "W", "a weight", NULL,
       "add W G to the fitness sum (default 0: no such term),\n"
       "G below" },
+    { "--touchdown-over", OPT_NUMBER, ARG(touchdown_over), 0, 20, 0, "V", "a speed", "m/s",
+      "with --touchdown: G's u sums every limb's mean touchdown\n"
+      "speed above V m/s, [0, 20] (default: u is the worst limb's)" },
     { "--gene", OPT_LIST, ARG(genes), 0, MAX_GENES, 0, "S.K=MIN:MAX", "section.key=min:max", NULL,
       "search this gait-file key (a real number) within\n"
       "[MIN, MAX]; repeatable; replaces the range of a default\n"
@@ -94,7 +97,8 @@ static const opt search_opts[] = {
     { "--resume", OPT_FLAG, ARG(resume), 0, 0, 0, NULL, NULL, NULL,
       "continue from GAIT.ini.ckpt up to G generations; refused\n"
       "if it was made with another seed, speed, population,\n"
-      "eval time, steadiness or touchdown weight, gene set or base\n"
+      "eval time, steadiness or touchdown weight or --touchdown-over,\n"
+      "gene set or base\n"
       "(the base with its --set overrides)" },
     { "--quiet", OPT_FLAG, ARG(quiet), 0, 0, 0, NULL, NULL, NULL,
       "no progress and no summary line" },
@@ -129,7 +133,9 @@ static void search_epilog(FILE *f)
             "     mean foot speed along the ground at the touchdowns after 2 s (0 if a\n"
             "     limb has none), s the largest slip of a stance after 2 s (0 on the\n"
             "     no-slip ground), c the clean share of the strides after 2 s: the\n"
-            "     paper's feet meet the ground at its speed, in a clean gallop\n"
+            "     paper's feet meet the ground at its speed, in a clean gallop; with\n"
+            "     --touchdown-over V, u is instead the sum over the limbs of each one's\n"
+            "     mean foot speed above V (a limb that is not the worst still counts)\n"
             "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
             "     whole run if it ended before 2.5 s)\n"
             "A clean stride is worth 1, a run without a fall 1 and a 20 ms margin 1 (it\n"
@@ -163,6 +169,7 @@ static const opt_command search_command = {
     "usage: horse search --speed U --out GAIT.ini [--base BASE.ini] [--seed N]\n"
     "                    [--threads N] [--population P] [--generations G]\n"
     "                    [--eval-time S] [--steady W] [--touchdown W]\n"
+    "                    [--touchdown-over V]\n"
     "                    [--gene section.key=min:max]...\n"
     "                    [--set section.key=value]...\n"
     "                    [--resume] [--quiet]\n"
@@ -190,6 +197,7 @@ static int parse_args(int argc, char **argv, search_args *a)
     a->population = 32;
     a->generations = 30;
     a->eval_time = 10.0;
+    a->touchdown_over = -1.0;   /* not given */
     int n_positional;
     int rc = opt_parse(&search_command, a, argc, argv, &n_positional);
     if (rc)
@@ -211,6 +219,9 @@ static int parse_args(int argc, char **argv, search_args *a)
         return opt_bad_usage(&search_command, "%s", "--speed is required");
     if (!a->out)
         return opt_bad_usage(&search_command, "%s", "--out is required");
+    if (a->touchdown_over >= 0 && !(a->touchdown > 0))
+        return opt_bad_usage(&search_command, "%s",
+                             "--touchdown-over needs --touchdown W with W > 0");
     return HORSE_EXIT_OK;
 }
 
@@ -314,6 +325,10 @@ static void reproduce_command(text *t, const search *s, const search_args *a)
         shortest(s->touchdown, v, sizeof v);
         text_add(t, " --touchdown %s", v);
     }
+    if (s->touchdown_over >= 0) {
+        shortest(s->touchdown_over, v, sizeof v);
+        text_add(t, " --touchdown-over %s", v);
+    }
     for (int k = 0; k < s->n_genes; k++) {
         char lo[64], hi[64];
         shortest(s->genes[k].min, lo, sizeof lo);
@@ -380,6 +395,9 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
                     "  stance %.1f mm, after %g s)\n",
                  s->touchdown, touch, rc == 0 ? again.touch_speed : NAN,
                  rc == 0 ? 1e3 * again.touch_slip : NAN, TRANSIENT);
+        if (s->touchdown_over >= 0)
+            text_add(t, "  G's u: the sum over the limbs of each one's mean speed above %g m/s\n",
+                     s->touchdown_over);
     }
     if (s->steady > 0) {
         /* D from the fitness itself: the checkpoint keeps no D. */
@@ -498,6 +516,7 @@ int cmd_search(int argc, char **argv)
     s.eval_time = a.eval_time;
     s.steady = a.steady;
     s.touchdown = a.touchdown;
+    s.touchdown_over = a.touchdown_over;
     s.seed = a.seed;
     s.population = a.population;
     s.generations = a.generations;

@@ -37,6 +37,8 @@ int search_write_checkpoint(const search *s, const char *path, int done, const d
         fprintf(f, "steady %a\n", s->steady);
     if (s->touchdown > 0)
         fprintf(f, "touchdown %a\n", s->touchdown);
+    if (s->touchdown_over >= 0)
+        fprintf(f, "touchdown_over %a\n", s->touchdown_over);
     fprintf(f, "base %016llx\n", (unsigned long long)s->fingerprint);
     fprintf(f, "genes %d\n", ng);
     for (int k = 0; k < ng; k++)
@@ -52,6 +54,14 @@ int search_write_checkpoint(const search *s, const char *path, int done, const d
     }
     fprintf(f, "end\n");
     return out_file_commit(&o, err, errlen);
+}
+
+static void describe_over(double over, char *buf, size_t n)
+{
+    if (over >= 0)
+        snprintf(buf, n, "--touchdown-over %.17g", over);
+    else
+        snprintf(buf, n, "no --touchdown-over");
 }
 
 static int ckpt_line(FILE *f, char *line, size_t n)
@@ -125,6 +135,14 @@ int search_read_checkpoint(const search *s, const char *path, int *done, double 
         if (!ckpt_line(f, line, sizeof line))
             goto bad;
     }
+    double touchdown_over = -1.0;    /* no such line: made without --touchdown-over */
+    if (strncmp(line, "touchdown_over ", 15) == 0) {
+        char *end;
+        if (!read_double(line + 15, &end, &touchdown_over) || *end || !(touchdown_over >= 0))
+            goto bad;
+        if (!ckpt_line(f, line, sizeof line))
+            goto bad;
+    }
     if (sscanf(line, "base %llx", &fp) != 1)
         goto bad;
     if (!ckpt_line(f, line, sizeof line) || sscanf(line, "genes %d", &genes) != 1)
@@ -148,6 +166,12 @@ int search_read_checkpoint(const search *s, const char *path, int *done, double 
     else if (touchdown != s->touchdown)
         snprintf(mismatch, sizeof mismatch, "it was made with --touchdown %.17g, not %.17g",
                  touchdown, s->touchdown);
+    else if (touchdown_over != s->touchdown_over) {
+        char was[64], now[64];
+        describe_over(touchdown_over, was, sizeof was);
+        describe_over(s->touchdown_over, now, sizeof now);
+        snprintf(mismatch, sizeof mismatch, "it was made with %s, not %s", was, now);
+    }
     else if (fp != s->fingerprint)
         snprintf(mismatch, sizeof mismatch,
                  "it was made with other base parameters (--base file or its contents)");

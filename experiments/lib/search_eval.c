@@ -62,9 +62,9 @@ static void eval_event(int kind, int limb, double t, void *user)
         x->td_pending[limb] = 1;
 }
 
-/* u of the touchdown term: the largest over the limbs of the mean foot speed
- * along the ground at touchdown (the paper's feet land at zero relative
- * velocity); infinite if a limb has no scored touchdown. */
+/* The worst limb's mean foot speed along the ground at touchdown (the paper's
+ * feet land at zero relative velocity); infinite if a limb has no scored
+ * touchdown. */
 static double touchdown_worst(const eval_ctx *x)
 {
     double worst = 0.0;
@@ -76,10 +76,26 @@ static double touchdown_worst(const eval_ctx *x)
     return worst;
 }
 
-static double touchdown_bonus(const eval_ctx *x)
+/* u of the touchdown term: the worst limb's speed, or with over >= 0 the sum
+ * of every limb's excess over it, so that a limb that is not the worst still
+ * counts (a gait passes only when all four land slowly). */
+static double touchdown_u(const eval_ctx *x, double over)
+{
+    if (over < 0)
+        return touchdown_worst(x);
+    double u = 0.0;
+    for (int i = 0; i < LIMB_COUNT; i++) {
+        if (x->td_n[i] == 0)
+            return INFINITY;
+        u += fmax(0.0, x->td_sum[i] / x->td_n[i] - over);
+    }
+    return u;
+}
+
+static double touchdown_bonus(const eval_ctx *x, double over)
 {
     /* s: a foot that lands slowly but slides has not met the ground at its speed. */
-    return 1.0 / (1.0 + touchdown_worst(x) / TOUCHDOWN_SCALE + x->slip_max / SLIP_SCALE);
+    return 1.0 / (1.0 + touchdown_u(x, over) / TOUCHDOWN_SCALE + x->slip_max / SLIP_SCALE);
 }
 
 static double search_body_weight(horse_sim *sim, const horse_config *c)
@@ -167,7 +183,7 @@ int search_evaluate(const search *s, const double *x, eval_result *out)
     double err_rel = fabs(v - s->speed) / s->speed;
     double w = 1.0 / (1.0 + SPEED_PENALTY * fmax(0.0, err_rel - SPEED_TOLERANCE));
     /* Scaled by the clean share of the scored strides: slow feet count only in a gallop. */
-    double touch = s->touchdown > 0 && scored ? touchdown_bonus(&ctx) * clean / scored : 0.0;
+    double touch = s->touchdown > 0 && scored ? touchdown_bonus(&ctx, s->touchdown_over) * clean / scored : 0.0;
     double f = (search_fitness_sum(s, clean, r.t_end, margin) + s->steady * steady + s->touchdown * touch) * w;
     if (!isfinite(f))
         f = FITNESS_INVALID;

@@ -24,7 +24,7 @@ typedef struct eval_result {
     double t_end;               /* s */
     double speed;               /* m/s, the v of the fitness */
     double touch;               /* the touchdown term G (not checkpointed: recomputed for the summary) */
-    double touch_speed;         /* m/s, the u of G */
+    double touch_speed;         /* m/s, the worst limb's mean foot speed along the ground at touchdown */
     double touch_slip;          /* m, the s of G */
 } eval_result;
 
@@ -34,6 +34,8 @@ typedef struct search {
     double speed, eval_time;
     double steady;              /* weight W of the steadiness term (0: none) */
     double touchdown;           /* weight of the touchdown term G (0: none) */
+    double touchdown_over;      /* m/s; < 0: G's u is the worst limb's mean touchdown speed;
+                                 * >= 0: the sum over the limbs of its excess over this */
     uint64_t seed;
     int population, generations;
     gene genes[MAX_GENES];

@@ -13,7 +13,10 @@
 # soft-neck gait, +-0.12 and +-0.3 around a seed, +-0.08 and +-0.3 around a neighbour, its targets moved
 # by the difference in speed) with a fitness that also rewards
 # feet that land slowly along the ground and do not slide (--touchdown 200) and a
-# steady stride (--steady 20). DEPARTURES adds genes of parameters the paper fixes;
+# steady stride (--steady 20). Its touchdown term scores every limb's mean speed
+# above 0.9 m/s, summed (--touchdown-over 0.9): a gait passes only when all four
+# land slowly, and the worst limb alone, which the gaits below 7.2 m/s were searched
+# with, left hind1 where it was while hind2 or fore1 was the worst (added for 7.2 m/s). DEPARTURES adds genes of parameters the paper fixes;
 # its default: the hind limbs' eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 600],
 # the fore1 -> hind1 clock (the paper's 0.41 s) in [0.33, 0.41] s, each limb's
 # retraction target offset above V_target, hind in [0, 1.5] and fore in [0, 2.5] m/s
@@ -42,7 +45,8 @@
 # it. Settings from the environment (defaults in brackets):
 #   HORSE [build/horse], SEED [1], THREADS [all cores], POPULATION [16],
 #   GENERATIONS [8], EXTEND [8], MAX_GENERATIONS [48], EVAL_TIME [20], MU [0.8],
-#   TOUCHDOWN [200], TD_MAX [1.0], SLIP_MAX [0.01],
+#   TOUCHDOWN [200], TOUCHDOWN_OVER [0.9; empty: the worst limb's speed], TD_MAX [1.0],
+#   SLIP_MAX [0.01],
 #   DEPARTURES [the eleven above; space-separated KEY=MIN:MAX],
 #   SPEEDS [the paper's nine, outward from 6.8: 6.8 7.2 7.4 7.8 6.4 6.0 5.6 5.2 5.0],
 #   CHAIN_START [6.8]: a speed without a seed starts from the friction gait nearest to
@@ -73,6 +77,8 @@ departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_h
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 extra_args=(--touchdown "${TOUCHDOWN:-200}")
+touchdown_over=${TOUCHDOWN_OVER-0.9}
+[ -n "$touchdown_over" ] && extra_args+=(--touchdown-over "$touchdown_over")
 for d in "${departures[@]}"; do
     extra_args+=(--gene "$d")
 done
