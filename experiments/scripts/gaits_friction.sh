@@ -16,14 +16,15 @@
 # steady stride (--steady 20). Its touchdown term scores every limb's mean speed
 # above 0.9 m/s, summed (--touchdown-over 0.9): a gait passes only when all four
 # land slowly, and the worst limb alone, which the gaits below 7.2 m/s were searched
-# with, left hind1 where it was while hind2 or fore1 was the worst (added for 7.2 m/s). DEPARTURES adds genes of parameters the paper fixes;
-# its default: the hind limbs' eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 600],
-# the fore1 -> hind1 clock (the paper's 0.41 s) in [0.33, 0.41] s, each limb's
-# retraction target offset above V_target, hind in [0, 1.5] and fore in [0, 2.5] m/s
-# (0 in the paper), the hind1 -> fore1 clock (the paper's 37 ms) in [0, 60] ms, and the
-# leg length at landing (the model's 0.75 m, the slider's full length) in [0.72, 0.75] m:
-# a shorter leg lands later, after a longer retraction (added for 7.2 m/s, where hind1's
-# retraction was too short; the gaits below 7.2 m/s were found without it);
+# with, left hind1 where it was while hind2 or fore1 was the worst (added for 7.2 m/s).
+# DEPARTURES adds genes of parameters the paper fixes; its default: the hind limbs'
+# eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 600], the fore1 -> hind1 clock (the
+# paper's 0.41 s) in [0.33, 0.41] s, each limb's retraction target offset above
+# V_target, hind in [0, 1.5] and fore in [0, 2.5] m/s (0 in the paper), the hind1 ->
+# fore1 clock (the paper's 37 ms) in [0, 60] ms, and the leg length at landing (the
+# model's 0.75 m, the slider's full length) in [0.72, 0.75] m: a shorter leg lands
+# later, after a longer retraction (added for 7.2 m/s, where hind1's retraction was too
+# short; the gaits below 7.2 m/s were found without it);
 # and, not departures, the hind leg spring within the paper's 7-15 kN/m, the hip
 # torque clip (the prototype's 451 N m) in [250, 451] N m and the fore eq. 2 gain (a
 # prototype value, the paper gives none) in [300, 1500] N s.
