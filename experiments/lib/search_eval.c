@@ -62,17 +62,18 @@ static void eval_event(int kind, int limb, double t, void *user)
         x->td_pending[limb] = 1;
 }
 
-/* The worst limb's mean foot speed along the ground at touchdown (the paper's
- * feet land at zero relative velocity); infinite if a limb has no scored
- * touchdown. */
+/* A limb's mean foot speed along the ground at touchdown (the paper's feet land
+ * at zero relative velocity); infinite if it has no scored touchdown. */
+static double touchdown_mean(const eval_ctx *x, int limb)
+{
+    return x->td_n[limb] ? x->td_sum[limb] / x->td_n[limb] : INFINITY;
+}
+
 static double touchdown_worst(const eval_ctx *x)
 {
     double worst = 0.0;
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        if (x->td_n[i] == 0)
-            return INFINITY;
-        worst = fmax(worst, x->td_sum[i] / x->td_n[i]);
-    }
+    for (int i = 0; i < LIMB_COUNT; i++)
+        worst = fmax(worst, touchdown_mean(x, i));
     return worst;
 }
 
@@ -84,11 +85,8 @@ static double touchdown_u(const eval_ctx *x, double over)
     if (over < 0)
         return touchdown_worst(x);
     double u = 0.0;
-    for (int i = 0; i < LIMB_COUNT; i++) {
-        if (x->td_n[i] == 0)
-            return INFINITY;
-        u += fmax(0.0, x->td_sum[i] / x->td_n[i] - over);
-    }
+    for (int i = 0; i < LIMB_COUNT; i++)
+        u += fmax(0.0, touchdown_mean(x, i) - over);
     return u;
 }
 
