@@ -129,10 +129,10 @@ search "$work/s" 2 "resume without --steady" --speed 5.2 --out gait.ini --popula
 contains "$work/s/err" "--steady 5, not 0" "mismatch names the missing weight"
 
 # --- --touchdown-over: each limb's touchdown speed above V counts, not only the
-# worst limb's. On a friction-table gait, the first generation's candidates do not depend on the fitness,
-# so the base candidate (candidate 0) is the same gait under each: its fitness
-# must fall with V = 0 (u = the sum of the four limbs' speeds, more than the
-# worst one) and rise with V = 20 m/s (u = 0).
+# worst limb's. On a friction-table gait, the first generation's candidates do
+# not depend on the fitness, so the base candidate (candidate 0) is the same gait
+# under each: its fitness must fall with V = 0 (u = the sum of the four limbs'
+# speeds, more than the worst one) and rise with V = 20 m/s (u = 0).
 fgait=$(cd "$(dirname "$0")/.." && pwd)/experiments/gaits/friction/gallop-5.2.ini
 td=(--speed 5.2 --out gait.ini --base "$fgait" --population 4 --eval-time 4 --seed 7
     --generations 1 --touchdown 200 --quiet
