@@ -127,6 +127,15 @@ contains "$work/s/gait.ini" "the sum includes steadiness 5 x D" "fitness comment
 search "$work/s" 2 "resume without --steady" --speed 5.2 --out gait.ini --population 4 \
     --eval-time 4 --seed 7 --generations 2 --resume
 contains "$work/s/err" "--steady 5, not 0" "mismatch names the missing weight"
+# A damaged optional line is refused as damage, not read as a missing option.
+for damaged in "steady x" "steady -5" "steady 5 5" "steady"; do
+    mkdir -p "$work/sd"
+    cp "$work/s/gait.ini" "$work/s/gait.ini.ckpt" "$work/sd/"
+    sed -i "s/^steady .*/$damaged/" "$work/sd/gait.ini.ckpt"
+    search "$work/sd" 2 "resume from a checkpoint with '$damaged'" --speed 5.2 --out gait.ini \
+        --population 4 --eval-time 4 --seed 7 --generations 2 --steady 5 --resume
+    contains "$work/sd/err" "is not a complete search checkpoint" "'$damaged' named as damage"
+done
 
 # --- --touchdown-over: each limb's touchdown speed above V counts, not only the
 # worst limb's. On a friction-table gait, the first generation's candidates do

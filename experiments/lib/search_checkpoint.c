@@ -79,6 +79,30 @@ static int read_double(const char *s, char **end, double *v)
     return *end != s && isfinite(*v);
 }
 
+/* "KEY NUMBER" with nothing after the number: 1 and *v set when LINE is one. */
+static int number_line(const char *line, const char *key, double *v)
+{
+    size_t n = strlen(key);
+    char *end;
+    return strncmp(line, key, n) == 0 && line[n] == ' ' && read_double(line + n + 1, &end, v) &&
+           *end == '\0';
+}
+
+/* An optional line, written only when its option was given: when LINE has KEY,
+ * reads its number into *v (which must be at least LO, or above it when
+ * !lo_allowed) and the next line into LINE; otherwise leaves both. 0 when the
+ * line is malformed or no line follows. */
+static int optional_number_line(FILE *f, char *line, size_t n, const char *key, double lo,
+                                int lo_allowed, double *v)
+{
+    size_t k = strlen(key);
+    if (strncmp(line, key, k) != 0 || line[k] != ' ')
+        return 1;
+    if (!number_line(line, key, v) || !(*v > lo || (lo_allowed && *v == lo)))
+        return 0;
+    return ckpt_line(f, line, n);
+}
+
 /* Reads the checkpoint and checks it against s. Returns 0 and fills pop,
  * res, *done; 1 (message in err) when it is unreadable or does not match. */
 int search_read_checkpoint(const search *s, const char *path, int *done, double *pop,
@@ -101,48 +125,19 @@ int search_read_checkpoint(const search *s, const char *path, int *done, double 
         goto bad;
     if (!ckpt_line(f, line, sizeof line) || sscanf(line, "seed %llu", &seed) != 1)
         goto bad;
-    if (!ckpt_line(f, line, sizeof line) || strncmp(line, "speed ", 6) != 0)
+    if (!ckpt_line(f, line, sizeof line) || !number_line(line, "speed", &speed))
         goto bad;
-    {
-        char *end;
-        if (!read_double(line + 6, &end, &speed) || *end)
-            goto bad;
-    }
     if (!ckpt_line(f, line, sizeof line) || sscanf(line, "population %d", &population) != 1)
         goto bad;
-    if (!ckpt_line(f, line, sizeof line) || strncmp(line, "eval_time ", 10) != 0)
+    if (!ckpt_line(f, line, sizeof line) || !number_line(line, "eval_time", &eval_time))
         goto bad;
-    {
-        char *end;
-        if (!read_double(line + 10, &end, &eval_time) || *end)
-            goto bad;
-    }
-    double steady = 0.0;         /* no steady line: made without --steady */
-    if (!ckpt_line(f, line, sizeof line))
+    /* Absent lines: the search was made without the option. */
+    double steady = 0.0, touchdown = 0.0, touchdown_over = -1.0;
+    if (!ckpt_line(f, line, sizeof line) ||
+        !optional_number_line(f, line, sizeof line, "steady", 0.0, 0, &steady) ||
+        !optional_number_line(f, line, sizeof line, "touchdown", 0.0, 0, &touchdown) ||
+        !optional_number_line(f, line, sizeof line, "touchdown_over", 0.0, 1, &touchdown_over))
         goto bad;
-    if (strncmp(line, "steady ", 7) == 0) {
-        char *end;
-        if (!read_double(line + 7, &end, &steady) || *end || !(steady > 0))
-            goto bad;
-        if (!ckpt_line(f, line, sizeof line))
-            goto bad;
-    }
-    double touchdown = 0.0;      /* no touchdown line: made without --touchdown */
-    if (strncmp(line, "touchdown ", 10) == 0) {
-        char *end;
-        if (!read_double(line + 10, &end, &touchdown) || *end || !(touchdown > 0))
-            goto bad;
-        if (!ckpt_line(f, line, sizeof line))
-            goto bad;
-    }
-    double touchdown_over = -1.0;    /* no such line: made without --touchdown-over */
-    if (strncmp(line, "touchdown_over ", 15) == 0) {
-        char *end;
-        if (!read_double(line + 15, &end, &touchdown_over) || *end || !(touchdown_over >= 0))
-            goto bad;
-        if (!ckpt_line(f, line, sizeof line))
-            goto bad;
-    }
     if (sscanf(line, "base %llx", &fp) != 1)
         goto bad;
     if (!ckpt_line(f, line, sizeof line) || sscanf(line, "genes %d", &genes) != 1)
