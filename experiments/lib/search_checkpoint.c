@@ -89,16 +89,16 @@ static int number_line(const char *line, const char *key, double *v)
 }
 
 /* An optional line, written only when its option was given: when LINE has KEY,
- * reads its number into *v (which must be at least LO, or above it when
- * !lo_allowed) and the next line into LINE; otherwise leaves both. 0 when the
- * line is malformed or no line follows. */
-static int optional_number_line(FILE *f, char *line, size_t n, const char *key, double lo,
-                                int lo_allowed, double *v)
+ * reads its number into *v (above 0, or at least 0 when zero_allowed) and the
+ * next line into LINE; otherwise leaves both. 0 when the line is malformed or no
+ * line follows. */
+static int optional_number_line(FILE *f, char *line, size_t n, const char *key,
+                                int zero_allowed, double *v)
 {
     size_t k = strlen(key);
     if (strncmp(line, key, k) != 0 || line[k] != ' ')
         return 1;
-    if (!number_line(line, key, v) || !(*v > lo || (lo_allowed && *v == lo)))
+    if (!number_line(line, key, v) || !(*v > 0 || (zero_allowed && *v == 0)))
         return 0;
     return ckpt_line(f, line, n);
 }
@@ -134,9 +134,9 @@ int search_read_checkpoint(const search *s, const char *path, int *done, double 
     /* Absent lines: the search was made without the option. */
     double steady = 0.0, touchdown = 0.0, touchdown_over = -1.0;
     if (!ckpt_line(f, line, sizeof line) ||
-        !optional_number_line(f, line, sizeof line, "steady", 0.0, 0, &steady) ||
-        !optional_number_line(f, line, sizeof line, "touchdown", 0.0, 0, &touchdown) ||
-        !optional_number_line(f, line, sizeof line, "touchdown_over", 0.0, 1, &touchdown_over))
+        !optional_number_line(f, line, sizeof line, "steady", 0, &steady) ||
+        !optional_number_line(f, line, sizeof line, "touchdown", 0, &touchdown) ||
+        !optional_number_line(f, line, sizeof line, "touchdown_over", 1, &touchdown_over))
         goto bad;
     if (sscanf(line, "base %llx", &fp) != 1)
         goto bad;
