@@ -12,6 +12,9 @@ horse=${1:?usage: test_outputs.sh PATH/TO/horse}
 horse=$(cd "$(dirname "$horse")" && pwd)/$(basename "$horse")   # the test cds
 here=$(cd "$(dirname "$0")" && pwd)
 example="$here/../experiments/gaits/example-5.2.ini"
+# A gait that gallops for the whole run: the example falls within a second of
+# wall time, before an interrupt sent to it would arrive.
+galloping="$here/../experiments/gaits/soft-neck/gallop-6.8.ini"
 work=$(mktemp -d "${TMPDIR:-/tmp}/test_outputs.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
@@ -140,14 +143,14 @@ no_temp_files . "device and FIFO outputs"
 
 # --- an interrupt leaves no temporary file and the old output as it was
 echo old >kept.csv
-"$horse" simulate gait.ini --time 60 --quiet --out kept.csv &
+"$horse" simulate "$galloping" --time 60 --quiet --out kept.csv &
 pid=$!
 for _ in $(seq 50); do
     ls | grep -q '^kept\.csv\.tmp\.' && break
     sleep 0.1
 done
 sleep 0.5
-kill -INT "$pid"
+check "the run is still going when interrupted" kill -INT "$pid"
 wait "$pid"
 check "SIGINT exits 130" test $? -eq 130
 check "SIGINT leaves the old output" test "$(cat kept.csv)" = old
