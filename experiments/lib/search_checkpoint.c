@@ -79,13 +79,18 @@ static int read_double(const char *s, char **end, double *v)
     return *end != s && isfinite(*v);
 }
 
+/* LINE starts with KEY and a space. */
+static int has_key(const char *line, const char *key)
+{
+    size_t n = strlen(key);
+    return strncmp(line, key, n) == 0 && line[n] == ' ';
+}
+
 /* "KEY NUMBER" with nothing after the number: 1 and *v set when LINE is one. */
 static int number_line(const char *line, const char *key, double *v)
 {
-    size_t n = strlen(key);
     char *end;
-    return strncmp(line, key, n) == 0 && line[n] == ' ' && read_double(line + n + 1, &end, v) &&
-           *end == '\0';
+    return has_key(line, key) && read_double(line + strlen(key) + 1, &end, v) && *end == '\0';
 }
 
 /* An optional line, written only when its option was given: when LINE has KEY,
@@ -95,8 +100,7 @@ static int number_line(const char *line, const char *key, double *v)
 static int optional_number_line(FILE *f, char *line, size_t n, const char *key,
                                 int zero_allowed, double *v)
 {
-    size_t k = strlen(key);
-    if (strncmp(line, key, k) != 0 || line[k] != ' ')
+    if (!has_key(line, key))
         return 1;
     if (!number_line(line, key, v) || !(*v > 0 || (zero_allowed && *v == 0)))
         return 0;
