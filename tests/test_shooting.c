@@ -136,6 +136,46 @@ static void test_stuart_landau(void)
     shoot_jacobian_free(J);
 }
 
+/* stale_tol: a coarse stage stops at the first residual below it at which the
+ * Jacobian would be re-evaluated; chord steps that keep converging go on to tol. */
+static void test_stale_tolerance(void)
+{
+    enum { M = 4 };
+    int dim[M] = {3, 3, 3, 3};
+    double cut[M + 1] = {0.0, 0.2, 0.45, 0.7, 1.0};
+    shoot_problem p = {M, dim, cut, sl_flow, sl_phase, NULL};
+    double start[3] = {1.3, 0.2, 0.4};
+    shoot_result full, stop, chord;
+    double x[3 * M], period;
+    shoot_options o;
+    shoot_default_options(&o);
+    o.tol = 1e-11;
+    o.fd_step = 1e-5;
+    o.stall_ratio = 0.0;         /* a new Jacobian before every step */
+    for (int k = 0; k < 3; k++) {
+        o.stale_tol = k == 0 ? 0.0 : 1e-3;
+        o.stall_ratio = k == 2 ? 1.0 : 0.0;   /* k = 2: chord steps while the residual shrinks */
+        o.max_iter = k == 2 ? 60 : 12;         /* chord steps converge linearly */
+        period = 1.15;
+        guess(&p, sl_flow, start, period, x);
+        shoot_jacobian *J = shoot_jacobian_new(&p);
+        shoot_result *r = k == 0 ? &full : k == 1 ? &stop : &chord;
+        int rc = shoot_solve(&p, &o, J, x, &period, r);
+        CHECK(rc == 0 && r->converged, "stale_tol case %d did not converge: %s", k, r->message);
+        shoot_jacobian_free(J);
+    }
+    CHECK(full.residual < 1e-11, "without stale_tol: residual %.3g", full.residual);
+    CHECK(stop.residual < 1e-3 && stop.residual >= 1e-11,
+          "stale_tol 1e-3: residual %.3g, want below 1e-3 and above tol", stop.residual);
+    CHECK(stop.iterations < full.iterations, "stale_tol 1e-3: %d steps, without it %d",
+          stop.iterations, full.iterations);
+    CHECK(chord.residual < 1e-11, "chord steps with stale_tol: residual %.3g (must reach tol)",
+          chord.residual);
+    printf("stale_tol: %d steps to %.2e without it, %d steps to %.2e with 1e-3, chord steps "
+           "%d to %.2e\n", full.iterations, full.residual, stop.iterations, stop.residual,
+           chord.iterations, chord.residual);
+}
+
 static void test_mixed_dimensions(void)
 {
     enum { M = 4 };
@@ -371,6 +411,7 @@ static void test_failures(void)
 int main(void)
 {
     test_stuart_landau();
+    test_stale_tolerance();
     test_mixed_dimensions();
     test_bouncing_ball();
     test_fold();

@@ -81,11 +81,14 @@ int orbit_solve(const orbit_options *a, const horse_config *cfg, orbit_solution 
         goto done;
     }
     /* Stage 1, coarse: cheap Jacobians, central differences above the
-     * integrator's noise. */
+     * integrator's noise. It runs to 1e-6, but stops below 1e-5 rather than
+     * take a new Jacobian: the coarse flow's own error puts 2e-6 to 5e-6 into
+     * the residual (docs/orbit.md), and stage 2's chord steps go on from there. */
     shoot_options o;
     shoot_default_options(&o);
     o.log = a->log;
     o.tol = fmax(a->tol, 1e-6);
+    o.stale_tol = fmax(a->tol, 1e-5);
     o.max_iter = a->max_iter;
     o.fd_step = o.fd_time = 1e-5;
     o.final_jacobian = 0;
@@ -107,6 +110,7 @@ int orbit_solve(const orbit_options *a, const horse_config *cfg, orbit_solution 
      * multipliers from a Jacobian at the converged orbit. */
     c->sim = sim_fine;
     o.tol = a->tol;
+    o.stale_tol = 0.0;
     o.fd_step = o.fd_time = a->fd_step;
     o.central = 1;
     o.stall_ratio = 0.5;

@@ -12,6 +12,7 @@
 void shoot_default_options(shoot_options *o)
 {
     o->tol = 1e-8;
+    o->stale_tol = 0.0;
     o->max_iter = 12;
     o->fd_step = 1e-6;
     o->fd_time = 1e-6;
@@ -521,7 +522,7 @@ static int solve(const shoot_problem *p, const shoot_options *o, const shoot_arc
     logf_(o, "shooting: start, residual %.3e, period %.9f\n", norm, *period);
     int fresh = 0;               /* the Jacobian was evaluated at the current x */
     int stale = !J->valid;       /* the Jacobian must be re-evaluated before the next step */
-    while (norm >= o->tol) {
+    while (norm >= o->tol && !(stale && norm < o->stale_tol)) {
         if (r->iterations >= o->max_iter) {
             snprintf(r->message, sizeof r->message,
                      "no convergence in %d Newton steps (residual %.3e, tolerance %.3e)",

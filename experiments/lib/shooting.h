@@ -48,6 +48,8 @@ typedef struct shoot_problem {
 
 typedef struct shoot_options {
     double tol;                  /* converged when every |r_k| entry and |g| are below this */
+    double stale_tol;            /* also converged below this once the Jacobian would have to be
+                                    re-evaluated (0: off): a coarse stage stops at its noise */
     int max_iter;                /* Newton steps */
     double fd_step;              /* state perturbation of the finite differences */
     double fd_time;              /* perturbation of a segment's duration (time units) */
