@@ -101,8 +101,8 @@ horse_warnings(horse_shooting)
 # The analysis library (experiments/lib/): gait files, strides, stability,
 # recovery, gait and contact metrics, run records, CSV reading, atomic output,
 # the stride map and the orbit core, the search's GA, evaluation and
-# checkpoints. It returns status codes and messages to its caller and prints
-# nothing. (List new analysis files here.)
+# checkpoints, and horse cut's forked trials. It returns status codes and
+# messages to its caller and prints nothing. (List new analysis files here.)
 add_library(horse_analysis STATIC
     experiments/lib/gait_file.c
     experiments/lib/run_csv.c
@@ -116,6 +116,7 @@ add_library(horse_analysis STATIC
     experiments/lib/interrupt.c
     experiments/lib/out_file.c
     experiments/lib/run_record.c
+    experiments/lib/fork_trials.c
     experiments/lib/reference.c
     experiments/lib/stick_figure.c
     experiments/lib/recovery.c

@@ -214,6 +214,20 @@ void horse_sim_destroy(horse_sim *sim);
 int horse_sim_run(horse_sim *sim, double t_end, horse_sample_fn on_sample,
                   horse_event_fn on_event, void *user, horse_result *out);
 
+/* The disturbance made at the ground change: the stiffness after it (k_z and
+ * k_x), the push and the step down, from the config's [ground] unless a change
+ * hook sets them. */
+typedef struct horse_ground_change {
+    double k_after;                 /* N/m */
+    double push_vx;                 /* m/s */
+    double step_down;               /* m */
+} horse_ground_change;
+/* Called by horse_sim_run at the ground change, before it is made; it may
+ * rewrite the change. horse cut forks there (experiments/lib/fork_trials.h). */
+typedef void (*horse_change_fn)(horse_ground_change *change, void *user);
+/* Set (or with NULL clear) the change hook of every later horse_sim_run. */
+void horse_sim_set_change_hook(horse_sim *sim, horse_change_fn fn, void *user);
+
 /* Mass properties of the assembled model in its initial pose. */
 typedef struct horse_mass_report {
     double total_mass;              /* kg */

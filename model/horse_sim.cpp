@@ -89,6 +89,8 @@ struct horse_sim {
     // Run-time hooks, valid during horse_sim_run and horse_sim_advance only.
     horse_event_fn on_event = nullptr;
     void *user = nullptr;
+    horse_change_fn on_change = nullptr;   // horse_sim_set_change_hook
+    void *change_user = nullptr;
     // horse_sim_advance only: report every controller/ground event, and
     // stop at the next hind1 touchdown (hit_hind1 records that it came).
     bool report_all = false;
@@ -193,7 +195,7 @@ struct horse_sim {
         if (report_all && on_event)
             on_event(HORSE_EV_DISCRETE, -1, s.getTime(), user);
     }
-    void disturb(State &s, Discrete &d) const;
+    void disturb(State &s, Discrete &d, const horse_ground_change &c) const;
     void fire_callbacks(const Discrete &before, const Discrete &after, double t) const;
 };
 
@@ -431,9 +433,9 @@ private:
 // The push and the step down of the change, with every foot in the air: the
 // Planar root's x velocity and height carry every body with them, so no joint
 // and no foot force changes; the energy they add goes to the book.
-void horse_sim::disturb(State &s, Discrete &d) const
+void horse_sim::disturb(State &s, Discrete &d, const horse_ground_change &c) const
 {
-    const double dv = cfg.ground.push_vx, dz = cfg.ground.step_down;
+    const double dv = c.push_vx, dz = c.step_down;
     if (dv == 0.0 && dz == 0.0)
         return;
     const double m = matter.calcSystemMass(s);
@@ -452,8 +454,14 @@ void horse_sim::settle(State &s, double t) const
     system.realize(s, Stage::Velocity);
     Discrete before = disc(s);
     Discrete &d = upd_disc(s);
-    if (plant_ground_change(&cfg.ground, t, d.contact, &d.ground_stage, &d.k_scale) & PLANT_CHANGE_MADE)
-        disturb(s, d);
+    if (plant_ground_change(&cfg.ground, t, d.contact, &d.ground_stage, &d.k_scale) & PLANT_CHANGE_MADE) {
+        horse_ground_change c = { cfg.ground.k_after, cfg.ground.push_vx, cfg.ground.step_down };
+        if (on_change) {
+            on_change(&c, change_user);
+            d.k_scale = c.k_after / cfg.ground.k_z;   // as plant_ground_k_scale
+        }
+        disturb(s, d, c);
+    }
     if (cfg.sim.drive == DRIVE_GALLOP) {
         horse_sensors in;
         sensors(s, &in);
@@ -945,6 +953,12 @@ extern "C" int horse_sim_run(horse_sim *h, double t_end, horse_sample_fn on_samp
     h->on_event = nullptr;
     h->user = nullptr;
     return out->status;
+}
+
+extern "C" void horse_sim_set_change_hook(horse_sim *h, horse_change_fn fn, void *user)
+{
+    h->on_change = fn;
+    h->change_user = user;
 }
 
 extern "C" void horse_sim_mass_report(horse_sim *h, horse_mass_report *out)

@@ -148,6 +148,64 @@ for k in push pull step; do
     run 0 "cut --disturbance $k" -- cut "$gait" --disturbance "$k" --cut-time 1 --window 3 --max-cycles 2 --max 0.2 --tolerance 0.1 --out "$d/$k/gallop-5.0.csv"
     contains "$d/$k/gallop-5.0.csv" "gallop-5.0,5,$k," "cut --disturbance $k writes its row"
 done
+# The forked trials are the runs from t = 0, bit for bit: with --no-fork every trial
+# line and row is the same (a cut of the stiffness and a push, the two kinds of
+# change; the soft-neck 6.8 m/s gait survives some and not others of both).
+long_gait="$root/experiments/gaits/soft-neck/gallop-6.8.ini"
+for k in stiffness push; do
+    short=(--disturbance "$k" --cut-time 1 --window 3 --max-cycles 2 --max 0.8 --tolerance 0.2)
+    run 0 "cut --disturbance $k --no-fork" -- cut "$long_gait" "${short[@]}" --no-fork --out "$work/direct-$k.csv"
+    run 0 "cut --disturbance $k, forked" -- cut "$long_gait" "${short[@]}" --out "$work/forked-$k.csv"
+    if [ "$(grep -c '^# trial' "$work/forked-$k.csv")" -ge 3 ] &&
+        cmp -s <(sed 1d "$work/direct-$k.csv") <(sed 1d "$work/forked-$k.csv"); then
+        pass
+    else
+        fail "cut --disturbance $k: the forked trials differ from --no-fork's (or fewer than 3 trials)"
+        diff <(sed 1d "$work/direct-$k.csv") <(sed 1d "$work/forked-$k.csv") | head -5 >&2
+    fi
+done
+# Interrupted while its trials are forked (the template is a child of horse cut): SIGINT
+# to horse cut alone, and to its whole process group (Ctrl-C), exit 130 with no output
+# and no process of the run left behind. (From /proc: a fresh Debian has no pgrep.)
+has_child() {
+    local f ppid
+    for f in /proc/[0-9]*/stat; do
+        read -r _ _ _ ppid _ < "$f" 2>/dev/null && [ "$ppid" = "$1" ] && return 0
+    done
+    return 1
+}
+procs_naming() {
+    local f c
+    for f in /proc/[0-9]*/cmdline; do
+        c=$(tr '\0' ' ' < "$f" 2>/dev/null) && [[ $c == *"$1"* ]] && { f=${f#/proc/}; echo "${f%/cmdline}"; }
+    done
+}
+for target in process group; do
+    out="$work/interrupted-$target.csv"
+    setsid "$horse" cut "$long_gait" --disturbance push --cut-time 1 --out "$out" >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 600); do
+        has_child "$pid" && break
+        sleep 0.1
+    done
+    if ! has_child "$pid"; then
+        fail "cut interrupted ($target): no forked trials within 60 s"
+        kill "$pid" 2>/dev/null
+        wait "$pid"
+        continue
+    fi
+    if [ "$target" = group ]; then kill -INT -- "-$pid"; else kill -INT "$pid"; fi
+    wait "$pid"
+    status=$?
+    sleep 0.5
+    left=$(procs_naming "$out")
+    if [ "$status" -eq 130 ] && [ ! -e "$out" ] && [ -z "$left" ]; then
+        pass
+    else
+        fail "cut interrupted ($target): exit $status (want 130), output $( [ -e "$out" ] && echo left || echo none), processes left: $left"
+        [ -z "$left" ] || kill $left
+    fi
+done
 printf 'gait,floquet_max_abs\ngallop-5.0,0.5\n' > "$work/results.csv"
 run 0 "table" -- table "$gait" --data "$d" --out "$work/tables" --robustness "$work/results.csv"
 contains "$work/tables/table_robustness.csv" ",0.500" "table_robustness takes the modulus from --robustness"

@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "interrupt.h"
 #include "commands.h"
+#include "fork_trials.h"
 #include "options.h"
 #include "out_file.h"
 #include "recovery.h"
@@ -49,6 +50,7 @@ typedef struct cut_args {
     int kind;                   /* enum kind */
     double cut_time, tolerance, max;
     int window, max_cycles;
+    int no_fork;
     int help;
 } cut_args;
 
@@ -72,6 +74,9 @@ static const opt cut_opts[] = {
       "largest disturbance tried (cut: at most 0.99)" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
       "override one key in every gait (repeatable)" },
+    { "--no-fork", OPT_FLAG, ARG(no_fork), 0, 0, 0, NULL, NULL, NULL,
+      "run every trial from t = 0 in this process (slower;\n"
+      "the same results, bit for bit)" },
     { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
 };
 
@@ -80,6 +85,7 @@ static const opt_command cut_command = {
     "usage: horse cut GAIT.ini... --out FILE.csv [--disturbance KIND]\n"
     "                 [--cut-time S] [--window N] [--max-cycles M]\n"
     "                 [--tolerance X] [--max X] [--set section.key=value]...\n"
+    "                 [--no-fork]\n"
     "\n"
     "For each gait, the largest cut of the ground stiffness (a fraction of the\n"
     "gait's [ground] k_z, applied to k_z and k_x at the first moment after S with\n"
@@ -103,6 +109,10 @@ static const opt_command cut_command = {
     "  pull       the same backward, m/s (2, 0.05)\n"
     "  step       the ground falls by this, a step down crossed in the air, m\n"
     "             (0.3, 0.005)\n"
+    "\n"
+    "Every trial runs the same first S s or more, up to its disturbance: one\n"
+    "process runs that part once and forks there, one child a trial, so a trial\n"
+    "costs only its run after the disturbance (--no-fork: each from t = 0).\n"
     "\n",
     "\n"
     "Columns: gait, speed_m_s, k_ground_n_per_m, cut_time_s; then for the strict\n"
@@ -222,8 +232,9 @@ static int examine(const run_record *r, void *user)
     return x->done;
 }
 
-static int run_trial(const cut_args *a, const horse_config *base, double cut, trial *t,
-                     char *err, size_t errlen)
+/* A trial's gait: the change `cut` at the first all-feet-up moment after
+ * --cut-time (none for cut = 0, the baseline). */
+static horse_config trial_config(const cut_args *a, const horse_config *base, double cut)
 {
     horse_config cfg = *base;
     cfg.ground.change_time = cut > 0 ? a->cut_time : -1;
@@ -235,6 +246,60 @@ static int run_trial(const cut_args *a, const horse_config *base, double cut, tr
     case KIND_PULL: cfg.ground.push_vx = -cut; break;
     case KIND_STEP: cfg.ground.step_down = cut; break;
     }
+    return cfg;
+}
+
+/* The trials of one gait. Those with a change share the run up to it
+ * (experiments/lib/fork_trials.h): the template runs the gait with the change
+ * time and no change, and each trial makes its own change there. */
+typedef struct gait_trials {
+    const cut_args *a;
+    const horse_config *base;
+    trial_ctx x;                /* the template's, carried into each trial */
+    fork_trials *ft;            /* NULL until the first trial with a change */
+    fork_trial_ops ops;         /* set_change and forked_result, on this */
+} gait_trials;
+
+static double trial_end_time(const cut_args *a)
+{
+    return a->cut_time + (a->max_cycles + a->window + 3) * 1.5 * REF_CYCLE_TIME;
+}
+
+static void trial_from_run(const run_record *rec, trial_ctx *x, double cut, trial *t)
+{
+    x->seen = -1;
+    examine(rec, x);
+    memset(t, 0, sizeof *t);
+    t->cut = cut;
+    t->fell = rec->result.status == HORSE_FELL;
+    for (int c = 0; c < N_CRIT; c++) {
+        t->survived[c] = x->found[c] >= 0;
+        t->recovery[c] = x->found[c] >= 0 ? x->found[c] - x->from : -1;
+    }
+    t->t_change = recovery_change_time(rec, x->a->cut_time);
+    t->t_end = rec->result.t_end;
+}
+
+/* In a forked trial, at the change: the same change trial_config makes. */
+static void set_change(horse_ground_change *c, double cut, void *user)
+{
+    const gait_trials *g = user;
+    horse_config cfg = trial_config(g->a, g->base, cut);
+    c->k_after = cfg.ground.k_after;
+    c->push_vx = cfg.ground.push_vx;
+    c->step_down = cfg.ground.step_down;
+}
+
+static void forked_result(const run_record *rec, double cut, void *out, void *user)
+{
+    gait_trials *g = user;
+    trial_from_run(rec, &g->x, cut, out);
+}
+
+static int run_trial(gait_trials *g, double cut, trial *t, char *err, size_t errlen)
+{
+    const cut_args *a = g->a;
+    horse_config cfg = trial_config(a, g->base, cut);
     if (horse_config_check(&cfg, err, errlen) != 0)
         return HORSE_EXIT_BAD_INPUT;
     run_record rec;
@@ -242,23 +307,24 @@ static int run_trial(const cut_args *a, const horse_config *base, double cut, tr
         snprintf(err, errlen, "out of memory");
         return HORSE_EXIT_FAILURE;
     }
-    trial_ctx x = { a, 0, 0, { -1, -1 }, -1 };
+    trial_ctx x0 = { a, 0, 0, { -1, -1 }, -1 };
     rec.stop = examine;
-    rec.stop_user = &x;
-    double t_end = a->cut_time + (a->max_cycles + a->window + 3) * 1.5 * REF_CYCLE_TIME;
-    int rc = run_record_run(&rec, &cfg, t_end, err, errlen);
-    if (rc == 0) {
-        x.seen = -1;
-        examine(&rec, &x);
-        memset(t, 0, sizeof *t);
-        t->cut = cut;
-        t->fell = rec.result.status == HORSE_FELL;
-        for (int c = 0; c < N_CRIT; c++) {
-            t->survived[c] = x.found[c] >= 0;
-            t->recovery[c] = x.found[c] >= 0 ? x.found[c] - x.from : -1;
+    int rc;
+    if (cut > 0 && !a->no_fork) {
+        if (!g->ft) {
+            g->x = x0;
+            rec.stop_user = &g->x;
+            horse_config template_cfg = trial_config(a, g->base, 0.0);
+            template_cfg.ground.change_time = a->cut_time;
+            g->ops = (fork_trial_ops){ set_change, forked_result, sizeof(trial), g };
+            g->ft = fork_trials_start(&rec, &template_cfg, trial_end_time(a), &g->ops, err, errlen);
         }
-        t->t_change = recovery_change_time(&rec, a->cut_time);
-        t->t_end = rec.result.t_end;
+        rc = g->ft ? fork_trials_run(g->ft, cut, t, err, errlen) : HORSE_EXIT_FAILURE;
+    } else {
+        rec.stop_user = &x0;
+        rc = run_record_run(&rec, &cfg, trial_end_time(a), err, errlen);
+        if (rc == 0)
+            trial_from_run(&rec, &x0, cut, t);
     }
     run_record_free(&rec);
     return rc;
@@ -280,8 +346,8 @@ typedef struct gait_result {
 } gait_result;
 
 /* The trial at this cut, run once and kept (both criteria read it). */
-static int try_cut(const cut_args *a, const horse_config *cfg, gait_result *g, double cut,
-                   trial *out, char *err, size_t errlen)
+static int try_cut(gait_trials *gt, gait_result *g, double cut, trial *out, char *err,
+                   size_t errlen)
 {
     for (int j = 0; j < g->n_trials; j++)
         if (g->trials[j].cut == cut) {
@@ -289,7 +355,7 @@ static int try_cut(const cut_args *a, const horse_config *cfg, gait_result *g, d
             return 0;
         }
     trial t;
-    int rc = run_trial(a, cfg, cut, &t, err, errlen);
+    int rc = run_trial(gt, cut, &t, err, errlen);
     if (rc)
         return rc;
     if (g->n_trials < MAX_TRIALS)
@@ -304,16 +370,16 @@ static const char *why(const trial *t)
 }
 
 /* The largest disturbance survived, by one criterion. */
-static int largest_survived(const cut_args *a, const horse_config *cfg, gait_result *g, int c, char *err,
-                  size_t errlen)
+static int largest_survived(gait_trials *gt, gait_result *g, int c, char *err, size_t errlen)
 {
+    const cut_args *a = gt->a;
     crit_result *r = &g->crit[c];
     r->largest = r->first_failed = NAN;
     r->failed_by = "none";
     r->recovery20 = r->recovery7 = -1;
     trial t, t20, t7;
     int rc;
-    if ((rc = try_cut(a, cfg, g, 0.0, &t, err, errlen)))
+    if ((rc = try_cut(gt, g, 0.0, &t, err, errlen)))
         return rc;
     r->baseline = t.survived[c];
     if (!r->baseline) {
@@ -322,9 +388,9 @@ static int largest_survived(const cut_args *a, const horse_config *cfg, gait_res
     }
     /* The paper's two cuts, reported on their own. */
     if (a->kind == KIND_STIFFNESS) {
-        if ((rc = try_cut(a, cfg, g, REF_CUT_SURVIVED, &t20, err, errlen)))
+        if ((rc = try_cut(gt, g, REF_CUT_SURVIVED, &t20, err, errlen)))
             return rc;
-        if ((rc = try_cut(a, cfg, g, 1.0 - REF_GROUND_SOFT / REF_GROUND_STIFF, &t7, err, errlen)))
+        if ((rc = try_cut(gt, g, 1.0 - REF_GROUND_SOFT / REF_GROUND_STIFF, &t7, err, errlen)))
             return rc;
         r->survived20 = t20.survived[c];
         r->recovery20 = t20.recovery[c];
@@ -338,7 +404,7 @@ static int largest_survived(const cut_args *a, const horse_config *cfg, gait_res
     const char *failed_by = "none";
     for (int k = 1; k <= SCAN_STEPS && !isfinite(hi); k++) {
         double x = a->max * k / SCAN_STEPS;
-        if ((rc = try_cut(a, cfg, g, x, &t, err, errlen)))
+        if ((rc = try_cut(gt, g, x, &t, err, errlen)))
             return rc;
         if (t.survived[c]) {
             lo = x;
@@ -353,7 +419,7 @@ static int largest_survived(const cut_args *a, const horse_config *cfg, gait_res
     }
     while (hi - lo > a->tolerance) {
         double mid = 0.5 * (lo + hi);
-        if ((rc = try_cut(a, cfg, g, mid, &t, err, errlen)))
+        if ((rc = try_cut(gt, g, mid, &t, err, errlen)))
             return rc;
         if (t.survived[c]) {
             lo = mid;
@@ -378,10 +444,11 @@ static int assess(const cut_args *a, const char *gait, gait_result *g, char *err
     cli_gait_stem(gait, g->gait, sizeof g->gait);
     g->speed = cfg.gait.speed;
     g->k_ground = cfg.ground.k_z;
-    for (int c = N_CRIT - 1; c >= lowest_crit(a->kind); c--)
-        if ((rc = largest_survived(a, &cfg, g, c, err, errlen)))
-            return rc;
-    return 0;
+    gait_trials gt = { a, &cfg, { a, 0, 0, { -1, -1 }, -1 }, NULL, { 0 } };
+    for (int c = N_CRIT - 1; c >= lowest_crit(a->kind) && rc == 0; c--)
+        rc = largest_survived(&gt, g, c, err, errlen);
+    fork_trials_stop(gt.ft);
+    return rc;
 }
 
 static void num(FILE *f, double v)

@@ -79,6 +79,7 @@ int run_record_run(run_record *r, const horse_config *cfg, double t_end, char *e
     horse_sim *sim = horse_sim_create(cfg, err, errlen);
     if (!sim)
         return ANALYSIS_FAILED;
+    horse_sim_set_change_hook(sim, r->change_hook, r->change_user);
     horse_mass_report m;
     horse_sim_mass_report(sim, &m);
     r->mass = m.total_mass;

@@ -21,6 +21,8 @@ struct run_record {
     int keep_samples;           /* 1: keep every sample in samples[] */
     int (*stop)(const run_record *r, void *user); /* after each sample; non-zero stops the run */
     void *stop_user;
+    horse_change_fn change_hook;  /* optional: horse_sim_set_change_hook for the run */
+    void *change_user;
     /* Filled by the run. */
     horse_sample *samples;
     size_t n_samples, cap_samples;
