@@ -19,9 +19,11 @@
 #     to this test, which has the orbit at hand: --no-orbit).
 # (e) a small disturbance decays at the dominant multiplier (a consistency
 #     check): from the start file with pitch_rate raised by 0.002 rad/s, --follow 40
-#     at the orbit's accuracy; the least-squares slope of ln drift over cycles 10-40
+#     at accuracy 1e-9; the least-squares slope of ln drift over cycles 10-40
 #     (the faster modes gone) gives a decay per cycle that must equal max_modulus
-#     within 0.03. docs/orbit.md measured 0.002 on an earlier gait.
+#     within 0.03. docs/orbit.md measured 0.002 on an earlier gait. At 6.8 m/s the
+#     decay is 0.81936 at 1e-10 and 0.81956 at 1e-9 (23 s instead of 40; at 1e-8
+#     it is 0.8068, off by 0.013).
 # (f) the Fig. 7 recovery follows the soft ground's multipliers: the start file run on
 #     the 698 kN/m ground (--follow 40, the decay fitted over all 40 cycles) approaches
 #     the soft ground's cycle by its max_modulus per cycle, within 0.03 (docs/orbit.md:
@@ -173,7 +175,7 @@ EOF
                       in_state && $1 == "pitch_rate" { print $3 + 0.002; exit }' "$start")
     if [ -z "$pitch_rate" ]; then fail "$u m/s: no [state] pitch_rate in $start"; continue; fi
     "$horse" orbit "$start" --follow 40 --fit-from 10 --set state.pitch_rate="$pitch_rate" \
-        --json > "$tmp/decay.json"
+        --accuracy 1e-9 --json > "$tmp/decay.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow from a disturbed start, exit $status"; continue; fi
     decay_check "$tmp/decay.json" "$tmp/orbit.json" \
