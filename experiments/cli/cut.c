@@ -296,36 +296,48 @@ static void forked_result(const run_record *rec, double cut, void *out, void *us
     trial_from_run(rec, &g->x, cut, out);
 }
 
+/* The template of the gait's forked trials: the run with the change time and
+ * no change (its record is the template process's own from here). */
+static int start_template(gait_trials *g, char *err, size_t errlen)
+{
+    const cut_args *a = g->a;
+    run_record rec;
+    if (run_record_init(&rec, 0) != 0) {
+        snprintf(err, errlen, "out of memory");
+        return HORSE_EXIT_FAILURE;
+    }
+    g->x = (trial_ctx){ a, 0, 0, { -1, -1 }, -1 };
+    rec.stop = examine;
+    rec.stop_user = &g->x;
+    horse_config cfg = trial_config(a, g->base, 0.0);
+    cfg.ground.change_time = a->cut_time;
+    g->ops = (fork_trial_ops){ set_change, forked_result, sizeof(trial), g };
+    g->ft = fork_trials_start(&rec, &cfg, trial_end_time(a), &g->ops, err, errlen);
+    run_record_free(&rec);
+    return g->ft ? 0 : HORSE_EXIT_FAILURE;
+}
+
 static int run_trial(gait_trials *g, double cut, trial *t, char *err, size_t errlen)
 {
     const cut_args *a = g->a;
     horse_config cfg = trial_config(a, g->base, cut);
     if (horse_config_check(&cfg, err, errlen) != 0)
         return HORSE_EXIT_BAD_INPUT;
+    if (cut > 0 && !a->no_fork) {
+        int rc = g->ft ? 0 : start_template(g, err, errlen);
+        return rc ? rc : fork_trials_run(g->ft, cut, t, err, errlen);
+    }
     run_record rec;
     if (run_record_init(&rec, 0) != 0) {
         snprintf(err, errlen, "out of memory");
         return HORSE_EXIT_FAILURE;
     }
-    trial_ctx x0 = { a, 0, 0, { -1, -1 }, -1 };
+    trial_ctx x = { a, 0, 0, { -1, -1 }, -1 };
     rec.stop = examine;
-    int rc;
-    if (cut > 0 && !a->no_fork) {
-        if (!g->ft) {
-            g->x = x0;
-            rec.stop_user = &g->x;
-            horse_config template_cfg = trial_config(a, g->base, 0.0);
-            template_cfg.ground.change_time = a->cut_time;
-            g->ops = (fork_trial_ops){ set_change, forked_result, sizeof(trial), g };
-            g->ft = fork_trials_start(&rec, &template_cfg, trial_end_time(a), &g->ops, err, errlen);
-        }
-        rc = g->ft ? fork_trials_run(g->ft, cut, t, err, errlen) : HORSE_EXIT_FAILURE;
-    } else {
-        rec.stop_user = &x0;
-        rc = run_record_run(&rec, &cfg, trial_end_time(a), err, errlen);
-        if (rc == 0)
-            trial_from_run(&rec, &x0, cut, t);
-    }
+    rec.stop_user = &x;
+    int rc = run_record_run(&rec, &cfg, trial_end_time(a), err, errlen);
+    if (rc == 0)
+        trial_from_run(&rec, &x, cut, t);
     run_record_free(&rec);
     return rc;
 }
@@ -444,7 +456,7 @@ static int assess(const cut_args *a, const char *gait, gait_result *g, char *err
     cli_gait_stem(gait, g->gait, sizeof g->gait);
     g->speed = cfg.gait.speed;
     g->k_ground = cfg.ground.k_z;
-    gait_trials gt = { a, &cfg, { a, 0, 0, { -1, -1 }, -1 }, NULL, { 0 } };
+    gait_trials gt = { .a = a, .base = &cfg };
     for (int c = N_CRIT - 1; c >= lowest_crit(a->kind) && rc == 0; c--)
         rc = largest_survived(&gt, g, c, err, errlen);
     fork_trials_stop(gt.ft);
