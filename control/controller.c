@@ -31,6 +31,7 @@ void control_default_params(horse_control_params *p)
     p->k_neck = 1000.0;
     p->leg_short_length = 0.48;
     p->leg_long_length = 0.75;
+    p->hind1_long_length = 0.0;   /* hind1 lands at leg_long_length too (the paper) */
     p->short_kp = 5000.0;
     p->short_kd = 150.0;
     p->land_kp = 20000.0;
@@ -247,6 +248,12 @@ double control_foot_velocity_torque(double gv, double v_target, double leg_lengt
     return clip(gv * (v_tang - v_target), torque_limit);
 }
 
+static double long_length(const horse_control_params *p, int limb)
+{
+    return limb == LIMB_HIND1 && p->hind1_long_length > 0 ? p->hind1_long_length
+                                                          : p->leg_long_length;
+}
+
 void control_commands(const horse_control_params *p, const horse_gait *g,
                       const horse_control_state *s, const horse_sensors *in,
                       horse_commands *out)
@@ -262,13 +269,13 @@ void control_commands(const horse_control_params *p, const horse_gait *g,
         case PHASE_RETRACT: {
             torque = control_foot_velocity_torque(gv, v_target + p->retract_v_offset[i], l, qd,
                                                   p->hip_torque_limit);
-            force = p->land_kp * (p->leg_long_length - l) - p->land_kd * ld;
+            force = p->land_kp * (long_length(p, i) - l) - p->land_kd * ld;
             break;
         }
         case PHASE_HOLD:
             torque = clip(-p->swing_kp * (q - p->retract_stop_angle) - p->swing_kd * qd,
                           p->hip_torque_limit);
-            force = p->land_kp * (p->leg_long_length - l) - p->land_kd * ld;
+            force = p->land_kp * (long_length(p, i) - l) - p->land_kd * ld;
             break;
         case PHASE_STANCE:
             torque = control_foot_velocity_torque(gv, v_target, l, qd, p->hip_torque_limit);
@@ -278,7 +285,7 @@ void control_commands(const horse_control_params *p, const horse_gait *g,
         default: {
             torque = clip(-p->swing_kp * (q - g->aerial_angle[i]) - p->swing_kd * qd,
                           p->hip_torque_limit);
-            double target = (i == LIMB_HIND1 && s->hind1_extended) ? p->leg_long_length
+            double target = (i == LIMB_HIND1 && s->hind1_extended) ? long_length(p, i)
                                                                    : p->leg_short_length;
             force = p->short_kp * (target - l) - p->short_kd * ld;
             break;

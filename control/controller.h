@@ -88,6 +88,7 @@ typedef struct horse_control_params {
     /* Leg length servos. */
     double leg_short_length;       /* m, swing legs shortened to this for clearance */
     double leg_long_length;        /* m, landing length */
+    double hind1_long_length;      /* m, hind1's landing length instead; 0: leg_long_length */
     double short_kp, short_kd;     /* N/m, N s/m: clearance servo */
     double land_kp, land_kd;       /* N/m, N s/m: "stiffened and lengthened for landing" */
 

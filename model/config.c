@@ -134,6 +134,10 @@ int horse_config_check(const horse_config *c, char *err, size_t errlen)
     REQUIRE(p->leg_long_length >= b->leg_min_length && p->leg_long_length <= b->leg_max_length,
             "controller.leg_long_length (%g m) must lie within the slider stops [%g, %g] m",
             p->leg_long_length, b->leg_min_length, b->leg_max_length);
+    REQUIRE(p->hind1_long_length == 0 ||
+                (p->hind1_long_length >= b->leg_min_length && p->hind1_long_length <= b->leg_max_length),
+            "controller.hind1_long_length (%g m) must be 0 or lie within the slider stops [%g, %g] m",
+            p->hind1_long_length, b->leg_min_length, b->leg_max_length);
     REQUIRE(b->rump_mass > 0 && b->body_mass > 0 && b->head_mass > 0,
             "model: every trunk segment needs a positive mass");
     for (int i = 0; i < 2; i++)

@@ -74,6 +74,7 @@ static const horse_param table[] = {
     DBL("controller", "k_neck", control.k_neck, 0, 1e6, "N m/rad", "stance neck spring"),
     POS("controller", "leg_short_length", control.leg_short_length, 3, "m", "swing legs shortened to this for clearance"),
     POS("controller", "leg_long_length", control.leg_long_length, 3, "m", "landing leg length"),
+    DBL("controller", "hind1_long_length", control.hind1_long_length, 0, 3, "m", "hind1's landing leg length instead (0: leg_long_length)"),
     DBL("controller", "short_kp", control.short_kp, 0, 1e8, "N/m", "clearance leg-length servo, stiffness"),
     DBL("controller", "short_kd", control.short_kd, 0, 1e6, "N s/m", "clearance leg-length servo, damping"),
     DBL("controller", "land_kp", control.land_kp, 0, 1e8, "N/m", "landing leg-length servo, stiffness"),

@@ -847,6 +847,36 @@ static void test_retract_offsets(void)
     CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (4.9 - 4.536), TOL);
 }
 
+/* hind1_long_length (a departure; 0: leg_long_length) is hind1's landing length
+ * alone: its retract, hold and extended-swing leg servos aim at it, every other
+ * limb's at leg_long_length. */
+static void test_hind1_landing_length(void)
+{
+    horse_control_params p = test_params();
+    horse_gait g = test_gait();
+    p.hind1_long_length = 0.73;
+    horse_control_state s = hand_state(&p, PHASE_RETRACT, PHASE_RETRACT, PHASE_HOLD, PHASE_RETRACT);
+    horse_sensors in = air_sensors(&p, &g, 1.0);
+    for (int i = 0; i < LIMB_COUNT; i++)
+        in.leg_length[i] = 0.7;
+    horse_commands c;
+    control_commands(&p, &g, &s, &in, &c);
+    CHECK_NEAR(c.leg_force[LIMB_HIND1], 20000.0 * (0.73 - 0.7), TOL);
+    CHECK_NEAR(c.leg_force[LIMB_HIND2], 20000.0 * (0.75 - 0.7), TOL);
+    CHECK_NEAR(c.leg_force[LIMB_FORE1], 20000.0 * (0.75 - 0.7), TOL);
+    CHECK_NEAR(c.leg_force[LIMB_FORE2], 20000.0 * (0.75 - 0.7), TOL);
+    s = hand_state(&p, PHASE_HOLD, PHASE_SWING, PHASE_SWING, PHASE_SWING);
+    control_commands(&p, &g, &s, &in, &c);
+    CHECK_NEAR(c.leg_force[LIMB_HIND1], 20000.0 * (0.73 - 0.7), TOL);
+    s = hand_state(&p, PHASE_SWING, PHASE_SWING, PHASE_SWING, PHASE_SWING);
+    s.hind1_extended = 1;
+    control_commands(&p, &g, &s, &in, &c);
+    CHECK_NEAR(c.leg_force[LIMB_HIND1], 5000.0 * (0.73 - 0.7), TOL);
+    p.hind1_long_length = 0.0;     /* off: leg_long_length */
+    control_commands(&p, &g, &s, &in, &c);
+    CHECK_NEAR(c.leg_force[LIMB_HIND1], 5000.0 * (0.75 - 0.7), TOL);
+}
+
 static void test_commands_stance(void)
 {
     horse_control_params p = test_params();
@@ -1107,6 +1137,7 @@ int main(void)
     test_foot_velocity_law();
     test_commands_swing_retract_hold();
     test_retract_offsets();
+    test_hind1_landing_length();
     test_commands_stance();
     test_back_neck();
     test_stride_sequence();
