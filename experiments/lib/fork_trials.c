@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <signal.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +19,7 @@
 typedef struct response {
     int rc;
     char err[256];
-    unsigned char result[FORK_TRIALS_MAX_RESULT];
+    _Alignas(max_align_t) unsigned char result[FORK_TRIALS_MAX_RESULT]; /* holds any struct */
 } response;
 _Static_assert(sizeof(response) <= 4096, "a response must fit one atomic pipe write");
 
