@@ -89,7 +89,7 @@ struct horse_sim {
     // Run-time hooks, valid during horse_sim_run and horse_sim_advance only.
     horse_event_fn on_event = nullptr;
     void *user = nullptr;
-    horse_change_fn on_change = nullptr;   // horse_sim_set_change_hook
+    horse_change_fn on_change = nullptr;   // horse_sim_set_change_hook: kept between runs
     void *change_user = nullptr;
     // horse_sim_advance only: report every controller/ground event, and
     // stop at the next hind1 touchdown (hit_hind1 records that it came).
@@ -458,7 +458,9 @@ void horse_sim::settle(State &s, double t) const
         horse_ground_change c = { cfg.ground.k_after, cfg.ground.push_vx, cfg.ground.step_down };
         if (on_change) {
             on_change(&c, change_user);
-            d.k_scale = c.k_after / cfg.ground.k_z;   // as plant_ground_k_scale
+            horse_ground_params g = cfg.ground;
+            g.k_after = c.k_after;
+            d.k_scale = plant_ground_k_scale(&g, 2);
         }
         disturb(s, d, c);
     }
