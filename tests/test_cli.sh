@@ -217,5 +217,28 @@ else
     fail "the summary's physical numbers differ between 1 kHz and 500 Hz: $(physics "$work/s1000.json") / $(physics "$work/s500.json")"
 fi
 
+# --- check's second window: the first report is the one a run without it
+# prints (the run goes on, its steps do not change), the second is the one a run
+# with that window alone prints.
+run 2 "check: --also-cycles alone" -- check "$example" --also-cycles 5
+contains "$work/err" "--also-cycles needs --also-transient" "check: --also-cycles alone is named"
+gallop="$here/../experiments/gaits/soft-neck/gallop-5.2.ini"
+"$horse" check "$gallop" --transient 1 --cycles 4 --json > "$work/c_first.json"
+"$horse" check "$gallop" --transient 3 --cycles 5 --json > "$work/c_second.json"
+"$horse" check "$gallop" --transient 1 --cycles 4 --also-transient 3 --also-cycles 5 --json \
+    > "$work/c_both.json"
+if python3 - "$work/c_first.json" "$work/c_second.json" "$work/c_both.json" <<'EOF'
+import json, sys
+first, second, both = (json.load(open(f)) for f in sys.argv[1:])
+also = both.pop("also")
+run_end = ("t_end", "time_limit", "strides_total")   # the run's, not the window's
+bad = [k for k in first if k not in run_end and first[k] != both[k]]
+bad += ["also." + k for k in second if second[k] != also[k]]
+if bad or not first["cycles"] or not also["cycles"]:
+    print("FAILED: check --also-transient: the windows differ from their own runs in %s" % bad)
+    sys.exit(1)
+EOF
+then pass; else fail "check --also-transient changes a window's report"; fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -3,8 +3,9 @@
 # passes `horse check` (20 clean cycles, no trend: the paper's footnote 5),
 # gallops in the transverse order, has the hind target velocity above its
 # speed and the fore target below it (section 4.3), reaches its speed within
-# 2 %, and keeps galloping for 60 s, stably and cleanly to the end. One `check`
-# run and one 60 s `check` run a gait.
+# 2 %, and keeps galloping for 60 s, stably and cleanly to the end. One 60 s
+# `check` run a gait tests both windows (--also-transient: the 20 cycles after 5 s
+# are those of a run that stops there).
 # Usage: test_gaits.sh HORSE_BINARY GAIT_DIR SPEED...  (the speeds of the table,
 # m/s, as in the file names; CMakeLists.txt lists them)
 #    or: test_gaits.sh HORSE_BINARY GAIT_DIR --every  (every gallop-U.ini in GAIT_DIR, for
@@ -44,16 +45,28 @@ for u in "${speeds[@]}"; do
         fail "$gait is missing from the gait table"
         continue
     fi
-    "$horse" check "$gait" --json > "$tmp/check.json"
+    # The paper's 20 cycles after 5 s, and the 45 after 40 s of the same 60 s run:
+    # still a stable, clean gallop at the end. The paper's window does not show where
+    # a slowly converging gait ends up (a 5.2 m/s candidate passed it and then
+    # settled, after 16 s, into a period-2 gallop with every other stride unclean).
+    "$horse" check "$gait" --also-transient 40 --also-cycles 45 --json > "$tmp/check.json"
     status=$?
-    if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse check exit $status"; fi
-    python3 - "$tmp/check.json" "$gait" "$u" <<'EOF' || failed=$((failed + 1))
+    if [ ! -s "$tmp/check.json" ]; then
+        fail "$u m/s: horse check exit $status, no result"
+        continue
+    fi
+    if python3 - "$tmp/check.json" "$gait" "$u" <<'EOF'
 import configparser, json, sys
 check = json.load(open(sys.argv[1]))
 ini = configparser.ConfigParser(inline_comment_prefixes=(';',))
 ini.read(sys.argv[2])
 u = float(sys.argv[3])
 bad = []
+for w, what in ((check, "not stable over the 20 cycles after 5 s (the paper's test)"),
+                (check["also"], "not a stable clean gallop over 40-60 s (the 45 cycles after 40 s)")):
+    if w["exit_status"] != 0:
+        bad.append("%s: exit %d, %d of %d cycles clean: %s"
+                   % (what, w["exit_status"], w["clean_cycles"], w["n_cycles"], w["verdict"]))
 cycles = check["cycles"]
 # Transverse gallop: hind1, then hind2 with or before fore1, then fore2.
 for c in cycles:
@@ -64,24 +77,13 @@ hind = float(ini["gait"]["v_target_hind"])
 fore = float(ini["gait"]["v_target_fore"])
 if not hind > u > fore:
     bad.append("targets: hind %.3f, speed %.3f, fore %.3f (hind must exceed, fore stay below)" % (hind, u, fore))
-if abs(check["mean_speed"] - u) > 0.02 * u:
+if check["mean_speed"] is not None and abs(check["mean_speed"] - u) > 0.02 * u:
     bad.append("mean speed %.3f m/s is more than 2 %% from %.1f" % (check["mean_speed"], u))
 for b in bad:
     print("FAILED: %s m/s: %s" % (sys.argv[3], b))
 sys.exit(1 if bad else 0)
 EOF
-    [ $? -eq 0 ] && pass
-    # 60 s, and still a stable, clean gallop at the end: the 45 cycles after 40 s.
-    # The paper's 20 cycles after 5 s do not show where a slowly converging gait
-    # ends up (a 5.2 m/s candidate passed them and then settled, after 16 s, into a
-    # period-2 gallop with every other stride unclean).
-    "$horse" check "$gait" --transient 40 --cycles 45 > "$tmp/long.txt"
-    status=$?
-    if [ "$status" -eq 0 ]; then
-        pass
-    else
-        fail "$u m/s: not a stable clean gallop over 40-60 s (horse check --transient 40 --cycles 45, exit $status): $(grep -E '^(clean_cycles|verdict|run):' "$tmp/long.txt" | tr -s ' ' | tr '\n' ' ')"
-    fi
+    then pass; else failed=$((failed + 1)); fi
 done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

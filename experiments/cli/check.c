@@ -28,6 +28,8 @@ typedef struct check_args {
     int n_sets;
     int cycles;
     double transient;
+    double also_transient;     /* s; < 0: no second window */
+    int also_cycles;           /* 0: as --cycles */
     double t_end;              /* 0: default */
     int json, help;
 } check_args;
@@ -39,6 +41,11 @@ static const opt check_opts[] = {
       "cycles to test (default 20, at least 3)" },
     { "--transient", OPT_NUMBER, ARG(transient), 0, 1e5, 0, "S", "a time", "s",
       "skip cycles starting before S seconds (default 5)" },
+    { "--also-transient", OPT_NUMBER, ARG(also_transient), 0, 1e5, 0, "S", "a time", "s",
+      "also test, in the same run, the cycles after S seconds\n"
+      "(a second report; the first is the same as without it)" },
+    { "--also-cycles", OPT_INTEGER, ARG(also_cycles), 3, STRIDE_MAX - 1, 0, "N", "a whole number", NULL,
+      "cycles of that second window (default: --cycles)" },
     { "--time", OPT_NUMBER, ARG(t_end), 0, 1e6, 1, "S", "a time", "s",
       "longest run, s (default transient + 3 N 0.447 + 5)" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
@@ -52,6 +59,7 @@ static const opt check_opts[] = {
 static const opt_command check_command = {
     "check",
     "usage: horse check GAIT.ini [--cycles N] [--transient S] [--time S]\n"
+    "                   [--also-transient S [--also-cycles N]]\n"
     "                   [--set section.key=value]... [--json]\n"
     "\n"
     "Run the gait and apply the paper's stability test (footnote 5): the horse\n"
@@ -77,6 +85,14 @@ static const opt_command check_command = {
     "spread of the cycle durations, mean stride length, clean cycles and the\n"
     "verdict. --json prints the same as one object (keys cycles, slopes,\n"
     "p_values, t_stats, verdict, ...).\n"
+    "\n"
+    "--also-transient tests a second window of the same run (the paper's 20\n"
+    "cycles after 5 s and a long run's 45 after 40 s, in one simulation): the\n"
+    "run goes on until both are complete, and a second report follows the first\n"
+    "(--json: the object's key \"also\", an object of the same keys). Samples\n"
+    "and a later end never change the steps, so the first report is the one a run\n"
+    "without the option prints, but for the run's end time. The exit status is\n"
+    "the first window's when it is not 0, else the second's.\n"
     "\n"
     "Reading the table: clean 'yes' means a proper gallop stride: each foot\n"
     "landed exactly once, after its limb had started retracting, in the order\n"
@@ -122,42 +138,56 @@ static int parse_args(int argc, char **argv, check_args *a)
     memset(a, 0, sizeof *a);
     a->cycles = 20;
     a->transient = 5.0;
+    a->also_transient = -1;
     int n_gaits;
     int rc = opt_parse(&check_command, a, argc, argv, &n_gaits);
     if (rc)
         return rc;
     if (!a->help && !a->gait)
         return opt_bad_usage(&check_command, "%s", "no gait file given");
-    if (a->t_end == 0)
+    if (a->also_cycles && a->also_transient < 0)
+        return opt_bad_usage(&check_command, "%s", "--also-cycles needs --also-transient");
+    if (!a->also_cycles)
+        a->also_cycles = a->cycles;
+    if (a->t_end == 0) {
         a->t_end = a->transient + 3.0 * a->cycles * CYCLE_TIME + 5.0;
+        if (a->also_transient >= 0)
+            a->t_end = fmax(a->t_end, a->also_transient + 3.0 * a->also_cycles * CYCLE_TIME + 5.0);
+    }
     return HORSE_EXIT_OK;
 }
 
 /* ---------------------------------------------------------------- run */
 
-typedef struct check_ctx {
-    stride_log *log;
-    double transient;
+/* The cycles tested: those starting at or after the transient, the first N of them. */
+typedef struct check_window {
+    double transient;          /* s */
     int cycles;
     int first;                 /* index of the first stride starting at or after the transient; -1: none yet */
+} check_window;
+
+typedef struct check_ctx {
+    stride_log *log;
+    check_window window[2];
+    int n_windows;
 } check_ctx;
 
-/* Index of the first stride starting at or after the transient, or -1. */
-static void find_first(check_ctx *x)
+/* Index of the window's first stride starting at or after the transient, or -1. */
+static void find_first(const stride_log *log, check_window *w)
 {
-    if (x->first >= 0)
+    if (w->first >= 0)
         return;
-    for (int k = 0; k < x->log->count; k++) {
-        if (x->log->strides[k].t_start >= x->transient) {
-            x->first = k;
+    for (int k = 0; k < log->count; k++) {
+        if (log->strides[k].t_start >= w->transient) {
+            w->first = k;
             return;
         }
     }
 }
 
-static int tested(const check_ctx *x)
+static int tested(const stride_log *log, const check_window *w)
 {
-    return x->first < 0 ? 0 : x->log->count - x->first;
+    return w->first < 0 ? 0 : log->count - w->first;
 }
 
 static void on_event(int kind, int limb, double t, void *user)
@@ -166,14 +196,19 @@ static void on_event(int kind, int limb, double t, void *user)
     stride_log_event(kind, limb, t, x->log);
 }
 
+/* The run stops once every window has its cycles. */
 static int on_sample(const horse_sample *s, void *user)
 {
     check_ctx *x = user;
     stride_log_sample(s, x->log);
     if (interrupt_signal())
         return 1;
-    find_first(x);
-    return tested(x) >= x->cycles || x->log->count >= STRIDE_MAX;
+    int done = 1;
+    for (int i = 0; i < x->n_windows; i++) {
+        find_first(x->log, &x->window[i]);
+        done &= tested(x->log, &x->window[i]) >= x->window[i].cycles;
+    }
+    return done || x->log->count >= STRIDE_MAX;
 }
 
 /* --------------------------------------------------------------- output */
@@ -267,9 +302,10 @@ static void print_text(FILE *f, const outcome *o)
     fprintf(f, "verdict:          %s\n", o->verdict);
 }
 
-static void print_json(FILE *f, const outcome *o)
+/* The keys of one window's JSON object, without its braces. */
+static void print_json_keys(FILE *f, const outcome *o)
 {
-    fputs("{\"gait\": ", f);
+    fputs("\"gait\": ", f);
     cli_json_string(f, o->gait);
     fputs(", \"status\": ", f);
     cli_json_string(f, horse_status_name(o->res->status));
@@ -355,7 +391,7 @@ static void print_json(FILE *f, const outcome *o)
     fprintf(f, ", \"n_cycles\": %d, \"clean_cycles\": %d, \"stable\": %s, \"verdict\": ", o->n,
             o->clean, o->stable ? "true" : "false");
     cli_json_string(f, o->verdict);
-    fprintf(f, ", \"exit_status\": %d}\n", o->exit_status);
+    fprintf(f, ", \"exit_status\": %d", o->exit_status);
 }
 
 /* Means over the tested cycles (also for fewer than 3). */
@@ -428,6 +464,26 @@ static void judge(outcome *o)
     o->exit_status = HORSE_EXIT_UNSTABLE;
 }
 
+/* One window's outcome: its cycles, trends, means and verdict. */
+static void assess(check_window *w, const char *gait, const horse_result *res,
+                   const stride_log *log, double t_limit, double target_speed, outcome *o)
+{
+    find_first(log, w);
+    memset(o, 0, sizeof *o);
+    o->gait = gait;
+    o->res = res;
+    o->log = log;
+    o->first = w->first;
+    o->n = tested(log, w) < w->cycles ? tested(log, w) : w->cycles;
+    o->wanted = w->cycles;
+    o->transient = w->transient;
+    o->t_limit = t_limit;
+    o->target_speed = target_speed;
+    means(o);
+    o->have_trends = o->n >= 3 && stability_assess(log, o->first, o->n, CHECK_ALPHA, &o->rep) == 0;
+    judge(o);
+}
+
 int cmd_check(int argc, char **argv)
 {
     check_args a;
@@ -461,7 +517,8 @@ int cmd_check(int argc, char **argv)
     horse_sim_mass_report(sim, &mass);
     stride_log_init(log, mass.total_mass * cfg.body.gravity);
 
-    check_ctx ctx = { log, a.transient, a.cycles, -1 };
+    check_ctx ctx = { log, { { a.transient, a.cycles, -1 }, { a.also_transient, a.also_cycles, -1 } },
+                      a.also_transient >= 0 ? 2 : 1 };
     horse_result res;
     memset(&res, 0, sizeof res);
     if (!interrupt_signal())
@@ -479,27 +536,31 @@ int cmd_check(int argc, char **argv)
         return HORSE_EXIT_FAILURE;
     }
 
-    find_first(&ctx);
-    outcome o;
-    memset(&o, 0, sizeof o);
-    o.gait = a.gait;
-    o.res = &res;
-    o.log = log;
-    o.first = ctx.first;
-    o.n = tested(&ctx) < a.cycles ? tested(&ctx) : a.cycles;
-    o.wanted = a.cycles;
-    o.transient = a.transient;
-    o.t_limit = a.t_end;
-    o.target_speed = cfg.gait.speed;
-    means(&o);
-    o.have_trends = o.n >= 3 && stability_assess(log, o.first, o.n, CHECK_ALPHA, &o.rep) == 0;
-    judge(&o);
+    outcome o[2];
+    for (int w = 0; w < ctx.n_windows; w++)
+        assess(&ctx.window[w], a.gait, &res, log, a.t_end, cfg.gait.speed, &o[w]);
+    int status = o[0].exit_status;
+    if (status == HORSE_EXIT_OK && ctx.n_windows == 2)
+        status = o[1].exit_status;
 
-    if (a.json)
-        print_json(stdout, &o);
-    else
-        print_text(stdout, &o);
+    if (a.json) {
+        fputc('{', stdout);
+        print_json_keys(stdout, &o[0]);
+        if (ctx.n_windows == 2) {
+            fputs(", \"also\": {", stdout);
+            print_json_keys(stdout, &o[1]);
+            fputc('}', stdout);
+        }
+        fputs("}\n", stdout);
+    } else {
+        print_text(stdout, &o[0]);
+        if (ctx.n_windows == 2) {
+            fprintf(stdout, "\nalso, the same run: %d cycles after %.3g s\n", o[1].wanted,
+                    o[1].transient);
+            print_text(stdout, &o[1]);
+        }
+    }
     fflush(stdout);
     free(log);
-    return o.exit_status;
+    return status;
 }
