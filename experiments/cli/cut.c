@@ -95,7 +95,8 @@ static const opt_command cut_command = {
     "stability test (footnote 5; experiments/lib/recovery.h). Found for two criteria:\n"
     "strict (also every cycle of the window clean, as horse check) and the paper's\n"
     "test alone (columns *_paper); a trial serves both. The gait must first pass\n"
-    "the criterion without a cut (the baseline). The cuts tried go up in tenths\n"
+    "the criterion without a cut (the baseline: a change to nothing at the same\n"
+    "moment). The cuts tried go up in tenths\n"
     "of --max to the first that fails, then bisect below it down to --tolerance:\n"
     "every tenth below the result survived (survival need not be monotone, so a\n"
     "larger cut may survive again). Also tried on their own: the paper's 20 %\n"
@@ -233,11 +234,12 @@ static int examine(const run_record *r, void *user)
 }
 
 /* A trial's gait: the change `cut` at the first all-feet-up moment after
- * --cut-time (none for cut = 0, the baseline). */
+ * --cut-time. The baseline (cut = 0) makes a change that changes nothing
+ * there, so that it shares the trials' run up to it. */
 static horse_config trial_config(const cut_args *a, const horse_config *base, double cut)
 {
     horse_config cfg = *base;
-    cfg.ground.change_time = cut > 0 ? a->cut_time : -1;
+    cfg.ground.change_time = a->cut_time;
     cfg.ground.k_after = cfg.ground.k_z;
     cfg.ground.push_vx = cfg.ground.step_down = 0.0;
     switch (a->kind) {
@@ -249,7 +251,7 @@ static horse_config trial_config(const cut_args *a, const horse_config *base, do
     return cfg;
 }
 
-/* The trials of one gait. Those with a change share the run up to it
+/* The trials of one gait share the run up to the change
  * (experiments/lib/fork_trials.h): the template runs the gait with the change
  * time and no change, and each trial makes its own change there. */
 typedef struct gait_trials {
@@ -310,7 +312,6 @@ static int start_template(gait_trials *g, char *err, size_t errlen)
     rec.stop = examine;
     rec.stop_user = &g->x;
     horse_config cfg = trial_config(a, g->base, 0.0);
-    cfg.ground.change_time = a->cut_time;
     g->ops = (fork_trial_ops){ set_change, forked_result, sizeof(trial), g };
     g->ft = fork_trials_start(&rec, &cfg, trial_end_time(a), &g->ops, err, errlen);
     run_record_free(&rec);
@@ -323,7 +324,7 @@ static int run_trial(gait_trials *g, double cut, trial *t, char *err, size_t err
     horse_config cfg = trial_config(a, g->base, cut);
     if (horse_config_check(&cfg, err, errlen) != 0)
         return HORSE_EXIT_BAD_INPUT;
-    if (cut > 0 && !a->no_fork) {
+    if (!a->no_fork) {
         int rc = g->ft ? 0 : start_template(g, err, errlen);
         return rc ? rc : fork_trials_run(g->ft, cut, t, err, errlen);
     }
