@@ -24,8 +24,11 @@
 # fore1 clock (the paper's 37 ms) in [0, 60] ms, and the leg length at landing (the
 # model's 0.75 m, the slider's full length) in [0.72, 0.75] m: a shorter leg lands
 # later, after a longer retraction (added for 7.2 m/s, where hind1's retraction was too
-# short; the gaits below 7.2 m/s were found without it);
-# and, not departures, the hind leg spring within the paper's 7-15 kN/m, the hip
+# short; the gaits below 7.2 m/s were found without it), and hind1's own landing length
+# in [0.72, 0.75] m (added for 7.8 m/s, after the 7.4 m/s gait found it);
+# and, not departures, the hind leg spring within the paper's 7-15 kN/m, the fore leg
+# spring within its 15-30 kN/m (added for 7.8 m/s: at 7.4 m/s 28 kN/m instead of 24.45
+# landed hind1 slower, docs/search.md), the hip
 # torque clip (the prototype's 451 N m) in [250, 451] N m and the fore eq. 2 gain (a
 # prototype value, the paper gives none) in [300, 1500] N s.
 # Probes on the 6.8 m/s gait found that more hind1 lead
@@ -48,7 +51,7 @@
 #   GENERATIONS [8], EXTEND [8], MAX_GENERATIONS [48], EVAL_TIME [20], MU [0.8],
 #   TOUCHDOWN [200], TOUCHDOWN_OVER [0.9; empty: the worst limb's speed], TD_MAX [1.0],
 #   SLIP_MAX [0.01],
-#   DEPARTURES [the eleven above; space-separated KEY=MIN:MAX],
+#   DEPARTURES [the thirteen above; space-separated KEY=MIN:MAX],
 #   SPEEDS [the paper's nine, outward from 6.8: 6.8 7.2 7.4 7.8 6.4 6.0 5.6 5.2 5.0],
 #   CHAIN_START [6.8]: a speed without a seed starts from the friction gait nearest to
 #   it between it and CHAIN_START, as the
@@ -74,7 +77,7 @@ mu=${MU:-0.8}
 td_max=${TD_MAX:-1.0}
 slip_max=${SLIP_MAX:-0.01}
 # shellcheck disable=SC2206 # KEY=MIN:MAX words
-departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind1=0:1.5 controller.retract_v_offset_hind2=0:1.5 controller.retract_v_offset_fore1=0:2.5 controller.retract_v_offset_fore2=0:2.5 controller.k_leg_hind=7000:15000 controller.hip_torque_limit=250:451 controller.gv_fore=300:1500 controller.delay_hind1_to_fore1=0:0.06 controller.leg_long_length=0.72:0.75})
+departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind1=0:1.5 controller.retract_v_offset_hind2=0:1.5 controller.retract_v_offset_fore1=0:2.5 controller.retract_v_offset_fore2=0:2.5 controller.k_leg_hind=7000:15000 controller.hip_torque_limit=250:451 controller.gv_fore=300:1500 controller.delay_hind1_to_fore1=0:0.06 controller.leg_long_length=0.72:0.75 controller.hind1_long_length=0.72:0.75 controller.k_leg_fore=15000:30000})
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 extra_args=(--touchdown "${TOUCHDOWN:-200}")
