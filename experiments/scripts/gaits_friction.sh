@@ -18,7 +18,8 @@
 # land slowly, and the worst limb alone, which the gaits below 7.2 m/s were searched
 # with, left hind1 where it was while hind2 or fore1 was the worst (added for 7.2 m/s).
 # DEPARTURES adds genes of parameters the paper fixes; its default: the hind limbs'
-# eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 600], the fore1 -> hind1 clock (the
+# eq. 2 gain G_v (the paper's 79.4 N s) in [79.4, 1500] ([79.4, 600] up to 7.4 m/s; the
+# 7.8 m/s gait needed 1500, docs/search.md), the fore1 -> hind1 clock (the
 # paper's 0.41 s) in [0.33, 0.41] s, each limb's retraction target offset above
 # V_target, hind in [0, 1.5] and fore in [0, 2.5] m/s (0 in the paper), the hind1 ->
 # fore1 clock (the paper's 37 ms) in [0, 60] ms, and the leg length at landing (the
@@ -77,7 +78,7 @@ mu=${MU:-0.8}
 td_max=${TD_MAX:-1.0}
 slip_max=${SLIP_MAX:-0.01}
 # shellcheck disable=SC2206 # KEY=MIN:MAX words
-departures=(${DEPARTURES-controller.gv_hind=79.4:600 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind1=0:1.5 controller.retract_v_offset_hind2=0:1.5 controller.retract_v_offset_fore1=0:2.5 controller.retract_v_offset_fore2=0:2.5 controller.k_leg_hind=7000:15000 controller.hip_torque_limit=250:451 controller.gv_fore=300:1500 controller.delay_hind1_to_fore1=0:0.06 controller.leg_long_length=0.72:0.75 controller.hind1_long_length=0.72:0.75 controller.k_leg_fore=15000:30000})
+departures=(${DEPARTURES-controller.gv_hind=79.4:1500 controller.delay_fore1_to_hind1=0.33:0.41 controller.retract_v_offset_hind1=0:1.5 controller.retract_v_offset_hind2=0:1.5 controller.retract_v_offset_fore1=0:2.5 controller.retract_v_offset_fore2=0:2.5 controller.k_leg_hind=7000:15000 controller.hip_torque_limit=250:451 controller.gv_fore=300:1500 controller.delay_hind1_to_fore1=0:0.06 controller.leg_long_length=0.72:0.75 controller.hind1_long_length=0.72:0.75 controller.k_leg_fore=15000:30000})
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 extra_args=(--touchdown "${TOUCHDOWN:-200}")
