@@ -68,7 +68,12 @@
 #               most 1.0 on the gait table's no-slip ground: a hoof gets about 1 or
 #               less (paper/sources.md; no measured hoof-on-turf value was found).
 # The friction table (FRICTION_DIR, default experiments/gaits/friction: ground.mu 0.8,
-# searched for slow feet; experiments/scripts/gaits_friction.sh), when it holds gaits:
+# searched for slow feet; experiments/scripts/gaits_friction.sh), when it holds gaits.
+# Its gaits depart from the paper, each file's header naming how (docs/parameters.md):
+# an earlier fore1 -> hind1 clock (0.360-0.409 s, the paper's 0.41), a stiffer hind
+# eq. 2 gain (337-1500 N s, the paper's 79.4), a retraction target above V_target per
+# limb (0 in the paper), and from 7.2 m/s a landing length short of full extension
+# (at 7.4 m/s hind1's shorter still, at 7.8 m/s hind1's alone). Its bands:
 #   friction_table  a gait at each of the paper's nine speeds.
 #   f_touchdown the touchdown band on the friction table, and no stance slips 1 cm or
 #               more (each stance's slip, the foot's anchor's travel).
