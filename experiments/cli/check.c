@@ -47,7 +47,8 @@ static const opt check_opts[] = {
     { "--also-cycles", OPT_INTEGER, ARG(also_cycles), 3, STRIDE_MAX - 1, 0, "N", "a whole number", NULL,
       "cycles of that second window (default: --cycles)" },
     { "--time", OPT_NUMBER, ARG(t_end), 0, 1e6, 1, "S", "a time", "s",
-      "longest run, s (default transient + 3 N 0.447 + 5)" },
+      "longest run, s (default transient + 3 N 0.447 + 5,\n"
+      "or that of the second window when it is later)" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
       "override one gait-file key; repeatable, applied in order\n"
       "after the file (`horse params` lists the keys)" },
@@ -133,6 +134,12 @@ void usage_check(FILE *f)
     opt_usage(&check_command, f);
 }
 
+/* s: room for N cycles of three times the paper's period after the transient. */
+static double default_time(double transient, int cycles)
+{
+    return transient + 3.0 * cycles * CYCLE_TIME + 5.0;
+}
+
 static int parse_args(int argc, char **argv, check_args *a)
 {
     memset(a, 0, sizeof *a);
@@ -150,9 +157,9 @@ static int parse_args(int argc, char **argv, check_args *a)
     if (!a->also_cycles)
         a->also_cycles = a->cycles;
     if (a->t_end == 0) {
-        a->t_end = a->transient + 3.0 * a->cycles * CYCLE_TIME + 5.0;
+        a->t_end = default_time(a->transient, a->cycles);
         if (a->also_transient >= 0)
-            a->t_end = fmax(a->t_end, a->also_transient + 3.0 * a->also_cycles * CYCLE_TIME + 5.0);
+            a->t_end = fmax(a->t_end, default_time(a->also_transient, a->also_cycles));
     }
     return HORSE_EXIT_OK;
 }
