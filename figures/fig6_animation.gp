@@ -23,6 +23,16 @@ delay = delay < 2 ? 2 : delay
 is(p, part) = (column('frame') == p && column('part') == part)
 x1(p, part) = is(p, part) ? column('x1_m') : NaN
 
+# Each frame's rows (the file holds them frame after frame): every plot of a frame
+# reads only those, since gnuplot evaluates a using expression at a high fixed cost
+# per row (a signal handler set and reset), and 45 frames of 6 plots over the whole
+# file took 19 s.
+array first_row[nframes]
+array last_row[nframes]
+do for [i = 1:nframes] { first_row[i] = -1; last_row[i] = -1 }
+mark(f, r) = (first_row[f] = (first_row[f] < 0 ? r : first_row[f]), last_row[f] = r, 0)
+stats seg using (mark(int(column('frame')) + 1, int(column(0)))) nooutput
+
 # still=N: write frame N alone as a PNG instead (for checking the drawing).
 if (exists("still")) {
     set terminal pngcairo size 640,400 font 'DejaVu Sans,11'
@@ -51,11 +61,11 @@ set label 15 '(right lead)' at screen 0.62, screen 0.03 left tc rgb '#555555'
 do for [p = first:last] {
     eval cell_cmd(state, p, 't_rel_ms')
     set title sprintf('%s, one stride: t = %+4.0f ms after hind1 lands (5x slower)', gait, VALUE)
-    plot seg using (x1(p, 5)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')) with vectors nohead lc rgb '#999999' lw 1, \
-         seg using (x1(p, 0)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')) with vectors nohead lc rgb '#222222' lw 2, \
-         seg using (x1(p, 2)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 2 dt (4,2), \
-         seg using (x1(p, 1)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 5, \
-         seg using (x1(p, 3)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 1.5, \
-         seg using (x1(p, 4)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 1.5
+    plot seg every ::first_row[p + 1]::last_row[p + 1] using (x1(p, 5)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')) with vectors nohead lc rgb '#999999' lw 1, \
+         seg every ::first_row[p + 1]::last_row[p + 1] using (x1(p, 0)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')) with vectors nohead lc rgb '#222222' lw 2, \
+         seg every ::first_row[p + 1]::last_row[p + 1] using (x1(p, 2)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 2 dt (4,2), \
+         seg every ::first_row[p + 1]::last_row[p + 1] using (x1(p, 1)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 5, \
+         seg every ::first_row[p + 1]::last_row[p + 1] using (x1(p, 3)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 1.5, \
+         seg every ::first_row[p + 1]::last_row[p + 1] using (x1(p, 4)):'z1_m':(column('x2_m') - column('x1_m')):(column('z2_m') - column('z1_m')):(column('color')) with vectors nohead lc variable lw 1.5
 }
 unset output
