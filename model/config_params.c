@@ -150,7 +150,7 @@ static const horse_param table[] = {
     ENUM("sim", "integrator", sim.integrator, integrator_names, "merson, rk3, feldberg, cpodes (error-controlled) or fixed (Merson at fixed_step)"),
     POS("sim", "accuracy", sim.accuracy, 0.1, "", "relative accuracy of the error-controlled integrators"),
     POS("sim", "fixed_step", sim.fixed_step, 0.1, "s", "step of the fixed integrator"),
-    POS("sim", "event_window", sim.event_window, 1, "s", "events are located to within this"),
+    POS("sim", "event_window", sim.event_window, 1, "", "Simbody's event window: events are located to within it times accuracy times 0.1 s"),
     POS("sim", "max_step", sim.max_step, 1, "s", "longest step of the error-controlled integrators"),
     POS("sim", "output_interval", sim.output_interval, 100, "s", "sample spacing (simulate --rate overrides it)"),
     ENUM("sim", "drive", sim.drive, drive_names, "gallop (the paper's controller), passive (no actuation) or hold (stiff PD at the initial pose)"),

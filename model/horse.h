@@ -92,7 +92,9 @@ typedef struct horse_sim_options {
     int integrator;                 /* enum horse_integrator */
     double accuracy;                /* relative accuracy of the error-controlled integrators */
     double fixed_step;              /* s, for INTEGRATOR_FIXED */
-    double event_window;            /* s, events are located to within this */
+    double event_window;            /* Simbody's localization window, relative: an event is
+                                       located to within event_window * accuracy * 0.1 s (the
+                                       system's time scale), 1e-9 s at the defaults */
     double max_step;                /* s, longest step of the error-controlled integrators, so that
                                        no brief foot contact can hide inside one step */
     double output_interval;         /* s, sample spacing (1 ms) */
@@ -237,6 +239,10 @@ typedef struct horse_mass_report {
 void horse_sim_mass_report(horse_sim *sim, horse_mass_report *out);
 
 const char *horse_status_name(int status);
+
+/* s: the window Simbody locates a witness event to at c's settings,
+ * event_window * accuracy * 0.1 s (1e-9 s at the defaults). */
+double horse_event_window_s(const horse_config *c);
 
 /* ---------------------------------------------------------------------
  * Stepping from a given state (periodic orbits, experiments on one cycle).

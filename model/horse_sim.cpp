@@ -963,6 +963,13 @@ extern "C" void horse_sim_set_change_hook(horse_sim *h, horse_change_fn fn, void
     h->change_user = user;
 }
 
+extern "C" double horse_event_window_s(const horse_config *c)
+{
+    // IntegratorRep::findEventCandidates scales each trigger's window by the
+    // accuracy in use and the system's time scale, 0.1 s unless set (System.h).
+    return c->sim.event_window * c->sim.accuracy * 0.1;
+}
+
 extern "C" void horse_sim_mass_report(horse_sim *h, horse_mass_report *out)
 {
     State s = h->initial;

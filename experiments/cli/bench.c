@@ -432,6 +432,7 @@ typedef struct bench_mj_metrics {
 typedef struct bench_mj {
     int available;                  /* 1: built with MuJoCo */
     double wall_simbody, wall_mujoco, ratio, wall_located;
+    double window;                  /* s, the located run's event window */
     long evals_mujoco;
     /* MuJoCo also with every change located (horse_mj_locate_events), to
      * tell the step-boundary scheme's effect from the engine's. */
@@ -504,7 +505,9 @@ static int bench_mj_measure(const horse_config *c, double t_end, int runs, doubl
     horse_mj_run(m, t_end, stride_log_sample, stride_log_event, log, &r);
     bench_mj_summarise(log, r.status, &x->mujoco);
     stride_log_init(log, mass.total_mass * c->body.gravity);
-    horse_mj_locate_events(m, c->sim.event_window);
+    /* To the window Simbody locates its own events to: the same work. */
+    x->window = horse_event_window_s(c);
+    horse_mj_locate_events(m, x->window);
     double t0 = now();
     horse_mj_run(m, t_end, NULL, NULL, NULL, &r);
     x->wall_located = now() - t0;
@@ -539,10 +542,10 @@ static void bench_mj_print(FILE *f, const bench_mj *x)
         return;
     }
     fprintf(f, "\nMuJoCo (RK4, fixed 0.4 ms, changes at step boundaries; 'located': every change\n"
-               "located to the event window) against Simbody (the gait's settings), the same gallop\n"
-               "and time; wall: no output (median), metrics: strides (hind1 touchdown to the next)\n"
-               "starting after %.0f s:\n",
-            BENCH_MJ_TRANSIENT);
+               "located to %.0e s, Simbody's own event window) against Simbody (the gait's settings),\n"
+               "the same gallop and time; wall: no output (median), metrics: strides (hind1\n"
+               "touchdown to the next) starting after %.0f s:\n",
+            x->window, BENCH_MJ_TRANSIENT);
     fprintf(f, "  %-24s %8s %9s %10s %10s %10s %10s\n", "engine", "wall s", "clean/all", "freq Hz",
             "speed m/s", "contact s", "apex m");
     bench_mj_line(f, "simbody", x->wall_simbody, &x->simbody);
@@ -568,7 +571,8 @@ static void bench_mj_json(FILE *f, const bench_mj *x)
     cli_json_number(f, x->ratio);
     if (!x->available)
         return;
-    fputs(",\n \"mujoco\": {\"fixed_step_s\": 0.0004", f);
+    fputs(",\n \"mujoco\": {\"fixed_step_s\": 0.0004, \"located_window_s\": ", f);
+    cli_json_number(f, x->window);
     bench_mj_json_metrics(f, "simbody_run", x->wall_simbody, &x->simbody);
     bench_mj_json_metrics(f, "mujoco_run", x->wall_mujoco, &x->mujoco);
     bench_mj_json_metrics(f, "mujoco_located_run", x->wall_located, &x->located);

@@ -45,7 +45,8 @@ static const opt orbit_opts[] = {
       "default 1e-8)" },
     { "--accuracy", OPT_NUMBER, ARG(accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
       "integrator accuracy of the final stage (default 1e-10;\n"
-      "events located to A / 100 s)" },
+      "events located to A^2 / 1000 s, or to Simbody's floor,\n"
+      "2e-14 max(1, t) s, when that is larger)" },
     { "--coarse-accuracy", OPT_NUMBER, ARG(coarse_accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
       "accuracy of the first stage (default 1e-8)" },
     { "--transient", OPT_NUMBER, ARG(transient), 0, 1e4, 0, "S", "a time", "s",
