@@ -17,6 +17,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HORSE_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+# Debian's Simbody is built without NDEBUG; one built from source with CMake's Release or
+# RelWithDebInfo has it, and runs this model 1.8 times as fast (docs/regression.md).
+option(HORSE_SIMBODY_NDEBUG "The Simbody found was built with NDEBUG (not Debian's)" OFF)
 if(HORSE_SANITIZE)
     # -fno-sanitize-recover: an undefined-behaviour report fails the test.
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -41,14 +44,17 @@ horse_warnings(horse_control)
 
 # The model: the only target that sees Simbody. Debian's Simbody 3.7 was built
 # without NDEBUG and StateImpl's layout depends on it, so every file here is
-# compiled with -UNDEBUG (after the build type's -DNDEBUG): a mismatch corrupts
-# the State objects the library hands out. Keep Simbody out of every other target.
+# compiled with -UNDEBUG (after the build type's -DNDEBUG) unless
+# HORSE_SIMBODY_NDEBUG says the library has NDEBUG too: a mismatch corrupts the
+# State objects the library hands out. Keep Simbody out of every other target.
 # model/plant.c and model/plant_ground.c (model/plant.h): the engine-neutral
 # plant (ground, stops, hold servos, fall test, energy book) that horse_sim.cpp
 # and the MuJoCo peer both apply.
 add_library(horse_model STATIC model/horse_sim.cpp model/plant.c model/plant_ground.c
     model/config.c model/config_params.c)
-target_compile_options(horse_model PRIVATE -UNDEBUG)
+if(NOT HORSE_SIMBODY_NDEBUG)
+    target_compile_options(horse_model PRIVATE -UNDEBUG)
+endif()
 target_include_directories(horse_model PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/model ${CMAKE_CURRENT_SOURCE_DIR}/control)
 target_link_libraries(horse_model PUBLIC horse_control ${Simbody_LIBRARIES} m)
@@ -133,8 +139,12 @@ if(HORSE_WITH_MUJOCO)
 endif()
 horse_warnings(horse_analysis)
 # Named in the output of horse bench, precision and regress (experiments/lib/gait_metrics.c).
+set(horse_simbody "${Simbody_VERSION}")
+if(HORSE_SIMBODY_NDEBUG)
+    set(horse_simbody "${Simbody_VERSION} with NDEBUG")
+endif()
 target_compile_definitions(horse_analysis PRIVATE
-    HORSE_SIMBODY_VERSION="${Simbody_VERSION}" HORSE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+    HORSE_SIMBODY_VERSION="${horse_simbody}" HORSE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The command line (experiments/cli/): option parsing and one file per
 # subcommand, on the analysis library. (List new subcommands here;
