@@ -967,7 +967,9 @@ extern "C" double horse_event_window_s(const horse_config *c)
 {
     // IntegratorRep::findEventCandidates scales each trigger's window by the
     // accuracy in use and the system's time scale, 0.1 s unless set (System.h).
-    return c->sim.event_window * c->sim.accuracy * 0.1;
+    // The fixed integrator keeps Simbody's default accuracy (make_integrator).
+    double accuracy = c->sim.integrator == INTEGRATOR_FIXED ? 1e-3 : c->sim.accuracy;
+    return c->sim.event_window * accuracy * 0.1;
 }
 
 extern "C" void horse_sim_mass_report(horse_sim *h, horse_mass_report *out)

@@ -444,7 +444,7 @@ horse_config stride_map_at_accuracy(const horse_config *cfg, double accuracy)
     c.sim.accuracy = accuracy;
     /* Simbody locates to event_window * accuracy * 0.1 s = accuracy^2 / 1000 s,
      * but never below its floor of 2e-14 * max(1, t) s, which this reaches below
-     * accuracy 4e-6 (the orbit's stages, 1e-8 and 1e-10). */
+     * accuracy 4.5e-6 (the orbit's stages, 1e-8 and 1e-10). */
     c.sim.event_window = accuracy * 1e-2;
     return c;
 }
