@@ -4,10 +4,10 @@
  * of a step before the sample that ends it). Timing (touchdowns, contact and
  * aerial time, retractions) comes from the events, located to within
  * event_window * accuracy * 0.1 s (horse.h); magnitudes (heights, pitch,
- * forces, work) come from the samples. A quantity wanted at the instant of an event (the centre of mass
- * and the pitch at the hind1 touchdown that opens or closes a cycle) is the
- * latest sample carried forward to the event time with its rate, which is
- * exact to O(rate change * output_interval^2).
+ * forces, work) come from the samples. A quantity wanted at the instant of an
+ * event (the centre of mass and the pitch at the hind1 touchdown that opens or
+ * closes a cycle) is the latest sample carried forward to the event time
+ * with its rate, which is exact to O(rate change * output_interval^2).
  *
  * Retraction attribution: the latest retraction start of each limb is kept
  * and is "pending" until a touchdown of that limb follows it. A touchdown
