@@ -17,9 +17,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HORSE_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
-# Debian's Simbody is built without NDEBUG; one built from source with CMake's Release or
-# RelWithDebInfo has it, and runs this model 1.8 times as fast (docs/regression.md).
-option(HORSE_SIMBODY_NDEBUG "The Simbody found was built with NDEBUG (not Debian's)" OFF)
 if(HORSE_SANITIZE)
     # -fno-sanitize-recover: an undefined-behaviour report fails the test.
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -27,6 +24,55 @@ if(HORSE_SANITIZE)
 endif()
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
+# Which Simbody this is, and whether it was built with NDEBUG, decided from the library
+# itself (docs/regression.md, "Which Simbody"). SimTKcommon defines
+# CacheEntryInfo::recordPrerequisiteVersions only when built without NDEBUG, as
+# Debian's package is; StateImpl's layout differs with it, and model/ must match the
+# library or the States it hands out are corrupt. `make deps` builds Debian's source
+# with NDEBUG (experiments/scripts/simbody_source.sh) and leaves horse-simbody.txt in
+# its prefix, which names it.
+foreach(config "" _RELEASE _RELWITHDEBINFO _NONE _DEBUG _MINSIZEREL)
+    get_target_property(horse_simtkcommon SimTKcommon IMPORTED_LOCATION${config})
+    if(horse_simtkcommon)
+        break()
+    endif()
+endforeach()
+find_program(HORSE_NM nm)
+if(NOT horse_simtkcommon OR NOT HORSE_NM)
+    message(FATAL_ERROR "horse: cannot tell how the Simbody in ${Simbody_DIR} was built "
+        "(SimTKcommon's library: '${horse_simtkcommon}', nm: '${HORSE_NM}')")
+endif()
+execute_process(COMMAND ${HORSE_NM} -D --defined-only ${horse_simtkcommon}
+    OUTPUT_VARIABLE horse_symbols RESULT_VARIABLE horse_nm_status)
+string(FIND "${horse_symbols}" "CacheEntryInfo" horse_has_cache_info)
+if(NOT horse_nm_status EQUAL 0 OR horse_has_cache_info EQUAL -1)
+    message(FATAL_ERROR "horse: cannot tell whether ${horse_simtkcommon} was built with "
+        "NDEBUG (nm found no SimTK::CacheEntryInfo in it); build against Debian's "
+        "libsimbody-dev (make SIMBODY=debian) or the one make deps builds")
+endif()
+string(FIND "${horse_symbols}" "CacheEntryInfo26recordPrerequisiteVersions" horse_debug_only)
+if(horse_debug_only EQUAL -1)
+    set(HORSE_SIMBODY_NDEBUG ON)
+    set(horse_simbody_kind "Release")
+else()
+    set(HORSE_SIMBODY_NDEBUG OFF)
+    set(horse_simbody_kind "without NDEBUG")
+endif()
+get_filename_component(horse_simbody_prefix "${Simbody_DIR}/../../.." ABSOLUTE)
+execute_process(COMMAND dpkg-query -S ${horse_simtkcommon}
+    OUTPUT_VARIABLE horse_dpkg_owner ERROR_QUIET RESULT_VARIABLE horse_dpkg_status)
+if(EXISTS ${horse_simbody_prefix}/horse-simbody.txt)
+    file(STRINGS ${horse_simbody_prefix}/horse-simbody.txt horse_source REGEX "^source=")
+    string(REPLACE "source=" "" horse_source "${horse_source}")
+    set(HORSE_SIMBODY_NAME "Simbody ${Simbody_VERSION} (${horse_source}, ${horse_simbody_kind})")
+elseif(horse_dpkg_status EQUAL 0 AND horse_dpkg_owner MATCHES "^libsimbody")
+    set(HORSE_SIMBODY_NAME "Debian's libsimbody-dev ${Simbody_VERSION} (${horse_simbody_kind})")
+else()
+    set(HORSE_SIMBODY_NAME "Simbody ${Simbody_VERSION} at ${horse_simbody_prefix} (${horse_simbody_kind})")
+endif()
+message(STATUS "horse: ${HORSE_SIMBODY_NAME}: ${horse_simtkcommon}")
+# What .ci/run and make print of the build.
+file(WRITE ${CMAKE_BINARY_DIR}/simbody.txt "${HORSE_SIMBODY_NAME}\n")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 find_package(Threads REQUIRED)
@@ -42,11 +88,10 @@ target_include_directories(horse_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cont
 target_link_libraries(horse_control PUBLIC m)
 horse_warnings(horse_control)
 
-# The model: the only target that sees Simbody. Debian's Simbody 3.7 was built
-# without NDEBUG and StateImpl's layout depends on it, so every file here is
-# compiled with -UNDEBUG (after the build type's -DNDEBUG) unless
-# HORSE_SIMBODY_NDEBUG says the library has NDEBUG too: a mismatch corrupts the
-# State objects the library hands out. Keep Simbody out of every other target.
+# The model: the only target that sees Simbody. StateImpl's layout depends on NDEBUG,
+# so every file here is compiled as the library was (HORSE_SIMBODY_NDEBUG, found
+# above): against Debian's library, built without NDEBUG, with -UNDEBUG (after the
+# build type's -DNDEBUG). Keep Simbody out of every other target.
 # model/plant.c and model/plant_ground.c (model/plant.h): the engine-neutral
 # plant (ground, stops, hold servos, fall test, energy book) that horse_sim.cpp
 # and the MuJoCo peer both apply.
@@ -139,12 +184,8 @@ if(HORSE_WITH_MUJOCO)
 endif()
 horse_warnings(horse_analysis)
 # Named in the output of horse bench, precision and regress (experiments/lib/gait_metrics.c).
-set(horse_simbody "${Simbody_VERSION}")
-if(HORSE_SIMBODY_NDEBUG)
-    set(horse_simbody "${Simbody_VERSION} with NDEBUG")
-endif()
 target_compile_definitions(horse_analysis PRIVATE
-    HORSE_SIMBODY_VERSION="${horse_simbody}" HORSE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+    HORSE_SIMBODY_NAME="${HORSE_SIMBODY_NAME}" HORSE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The command line (experiments/cli/): option parsing and one file per
 # subcommand, on the analysis library. (List new subcommands here;
@@ -206,6 +247,17 @@ set_tests_properties(test_cli PROPERTIES LABELS "cli;quick" TIMEOUT 300)
 add_test(NAME test_outputs
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:horse>)
 set_tests_properties(test_outputs PROPERTIES LABELS "cli;quick" TIMEOUT 300)
+
+# experiments/scripts/jobs.sh, the job runner of figures.sh and the scale-out (README,
+# "More than one machine"): 2 GNU parallel slots, and a one-node Slurm started and stopped
+# by the test (skipped where Slurm is not installed), each byte-identical to a serial run.
+add_test(NAME test_jobs
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_jobs.sh local $<TARGET_FILE:horse>)
+set_tests_properties(test_jobs PROPERTIES LABELS "cli;quick" TIMEOUT 300)
+add_test(NAME test_jobs_slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_jobs.sh slurm $<TARGET_FILE:horse>)
+set_tests_properties(test_jobs_slurm PROPERTIES LABELS "cli;slurm" TIMEOUT 300
+    SKIP_RETURN_CODE 77)
 
 add_test(NAME test_figures_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_figures_cli.sh $<TARGET_FILE:horse>)

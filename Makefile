@@ -1,5 +1,6 @@
-# Thin wrapper over CMake. `make` installs missing Debian packages (deps),
-# configures and builds into build/; `make test` also runs ctest.
+# Thin wrapper over CMake. `make` configures and builds into build/ (it installs
+# nothing); `make deps` installs the missing Debian packages and builds Simbody from
+# Debian's source once per machine; `make test` and `make figures` do both first.
 
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
@@ -7,7 +8,25 @@ JOBS       ?= 2
 
 DEBIAN_PACKAGES := libsimbody-dev libsuitesparse-dev gnuplot-nox libinih-dev \
                    libgsl-dev liblapacke-dev libmujoco-dev cmake g++ pkg-config \
-                   python3 perl
+                   python3 perl parallel dpkg-dev
+
+# Which Simbody: `source` (the default) is Debian's own source package built with
+# NDEBUG, as Simbody's CMake builds it by default, once per machine into a prefix outside
+# the clone (experiments/scripts/simbody_source.sh; about 5 minutes on 2 cores): the same
+# trajectories 1.8 times as fast. `debian` is Debian's libsimbody-dev, built without
+# NDEBUG; it is also what the build uses while the source build is missing or failed.
+SIMBODY ?= source
+SIMBODY_SOURCE := experiments/scripts/simbody_source.sh
+ifeq ($(SIMBODY),source)
+simbody_prefix = $(shell bash $(SIMBODY_SOURCE) --prefix 2>/dev/null)
+simbody_flags = $(if $(wildcard $(simbody_prefix)/horse-simbody.txt),-DSimbody_DIR=$(simbody_prefix)/lib/cmake/simbody,-USimbody_DIR)
+else ifeq ($(SIMBODY),debian)
+simbody_flags = -USimbody_DIR
+else
+$(error SIMBODY=$(SIMBODY): it is source or debian)
+endif
+# -DHORSE_WERROR=ON and the like.
+CMAKE_FLAGS ?=
 
 # The report (make paper): pdflatex with booktabs, longtable, hyperref, installed
 # without their recommended packages (about 265 MB on Debian 12).
@@ -19,14 +38,28 @@ FIGURES_OUT ?= figures/out
 # experiments/scripts/figure_gaits.sh and CMakeLists.txt name the same).
 GAIT_TABLE ?= experiments/gaits/soft-neck
 
-.PHONY: all deps test asan figures bench gaits clean paper paper-deps
+.PHONY: all build deps packages simbody test asan figures bench gaits clean paper paper-deps
 
-all: deps
-	cmake -S . -B $(BUILD)
+all: build
+
+build:
+	cmake -S . -B $(BUILD) $(simbody_flags) $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j$(JOBS)
+	@echo "build: $(BUILD)/horse on $$(cat $(BUILD)/simbody.txt)"
+
+deps: packages
+ifeq ($(SIMBODY),source)
+	@$(MAKE) --no-print-directory simbody
+endif
+
+# Debian's source built once; where that fails (no network, no compiler) the build
+# goes on with Debian's library, and says so.
+simbody:
+	@bash $(SIMBODY_SOURCE) >/dev/null || \
+	    echo "deps: the Simbody source build failed; building with Debian's libsimbody-dev (log: $$(bash $(SIMBODY_SOURCE) --prefix).log)"
 
 # Install only the packages that are missing; sudo only when not root.
-deps:
+packages:
 	@missing=""; \
 	for p in $(DEBIAN_PACKAGES); do \
 	    if ! dpkg-query -W -f='$${Status}' "$$p" 2>/dev/null | grep -q 'install ok installed'; then \
@@ -44,16 +77,18 @@ deps:
 	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y $(APT_FLAGS) $$missing || exit 1; \
 	fi
 
-test: all
+test: deps
+	@$(MAKE) --no-print-directory build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # AddressSanitizer + UBSan build in its own directory, then its tests.
 asan: deps
-	cmake -S . -B $(BUILD_ASAN) -DHORSE_SANITIZE=ON
+	cmake -S . -B $(BUILD_ASAN) -DHORSE_SANITIZE=ON $(simbody_flags) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
 
-figures: all
+figures: deps
+	@$(MAKE) --no-print-directory build
 	HORSE=$(BUILD)/horse GAIT_DIR=$(GAIT_TABLE) OUT=$(FIGURES_OUT) bash experiments/scripts/figures.sh
 
 # BENCH_GAIT: the gallop timed (the paper names 6.8 m/s); BENCH_FLAGS=--figures also
@@ -124,7 +159,7 @@ continuation-verify: all
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
 paper-deps:
-	@$(MAKE) --no-print-directory deps DEBIAN_PACKAGES="$(PAPER_PACKAGES)" \
+	@$(MAKE) --no-print-directory packages DEBIAN_PACKAGES="$(PAPER_PACKAGES)" \
 	    APT_FLAGS=--no-install-recommends
 
 paper: paper-deps figures

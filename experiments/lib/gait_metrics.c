@@ -14,8 +14,8 @@
 #include "reference.h"
 #include "strides.h"
 
-#ifndef HORSE_SIMBODY_VERSION
-#define HORSE_SIMBODY_VERSION "unknown"
+#ifndef HORSE_SIMBODY_NAME
+#define HORSE_SIMBODY_NAME "Simbody (unknown build)"
 #endif
 #ifndef HORSE_BUILD_TYPE
 #define HORSE_BUILD_TYPE "unknown build type"
@@ -201,6 +201,6 @@ const char *gait_metrics_build_info(void)
 #else
     const char *cc = "unknown compiler";
 #endif
-    snprintf(buf, sizeof buf, "%s, Simbody %s, %s", cc, HORSE_SIMBODY_VERSION, HORSE_BUILD_TYPE);
+    snprintf(buf, sizeof buf, "%s, %s, %s", cc, HORSE_SIMBODY_NAME, HORSE_BUILD_TYPE);
     return buf;
 }

@@ -10,8 +10,10 @@
 # figures/out/data/, the tables (CSV and LaTeX) in figures/out/tables/, one log a job in
 # figures/out/logs/.
 #
-# - Independent jobs run in parallel, at most --jobs (default: nproc) at a time; every
-#   horse command is single-threaded.
+# - Independent jobs run in parallel through experiments/scripts/jobs.sh (GNU parallel),
+#   at most --jobs (default: nproc) at a time; every horse command is single-threaded.
+#   HORSE_JOBS_ON=ssh:HOSTS or slurm spreads them over machines (README, "More than one
+#   machine").
 # - Resumable: a job is skipped ("fresh") when its output is newer than every input (its
 #   gait files, the binary, the scripts and reference data it reads) and was made by the
 #   same command (kept in logs/NAME.cmd); --force redoes all.
@@ -51,7 +53,7 @@ DATA_ONLY=0
 export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-0}
 
 usage() {
-    sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -219,17 +221,12 @@ N_TABLE=${#J_NAME[@]}
 
 # The figures, after the tables.
 GP_COMMON="figures/common.gp"
-# cairo 1.16 (Debian 12) ignores SOURCE_DATE_EPOCH: set the PDF's creation date to it
-# afterwards, in place and at the same length, so the file is the same on every run.
-pdf_date() {
-    local d
-    d=$(date -u -d "@$SOURCE_DATE_EPOCH" +%Y%m%d%H%M%S) || return 1
-    perl -pi -e "s{/CreationDate \\(D:\\d{14}Z\\)}{/CreationDate (D:${d}Z)}g" "$1"
-}
+# The PDFs' date (experiments/scripts/pdf_date.sh).
+PDF_DATE="bash experiments/scripts/pdf_date.sh"
 # gp_cmd SCRIPT [PDF]: the command of one figure job.
 gp_cmd() {
     local c="gnuplot -e \"data='$DATA'; tables='$TABLES'; out='$OUT'; gait='$FIG_GAIT'; disturb_gait='$DISTURB_GAIT'\" $1"
-    [ $# -lt 2 ] || c+=" && pdf_date $2"
+    [ $# -lt 2 ] || c+=" && $PDF_DATE $2"
     echo "$c"
 }
 ph=$DATA/phases/$FIG_GAIT/phases_cycles.csv
@@ -255,13 +252,13 @@ BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
 VERIFIED=${VERIFIED:-experiments/continuation/gallop-branch-verified.csv}
 if [ -f "$BRANCH" ]; then
     add_job "fig continuation" "$OUT/fig_continuation.png" "figures/fig_continuation.gp $GP_COMMON $BRANCH$([ -f "$VERIFIED" ] && echo " $VERIFIED")" \
-        "gnuplot -e \"out='$OUT'; branch='$BRANCH'; verified='$VERIFIED'\" figures/fig_continuation.gp && pdf_date $OUT/fig_continuation.pdf"
+        "gnuplot -e \"out='$OUT'; branch='$BRANCH'; verified='$VERIFIED'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation.pdf"
 else
     echo "figures: note: $BRANCH does not exist (make continuation): no fig_continuation" >&2
 fi
 prec_inputs="figures/fig_precision.gp $GP_COMMON"
 for s in $PRECISION_GAITS; do prec_inputs+=" $DATA/precision/$s.csv"; done
-add_job "fig precision" "$OUT/fig_precision.png" "$prec_inputs" "gnuplot -e \"data='$DATA'; out='$OUT'; precision_gaits='$PRECISION_GAITS'\" figures/fig_precision.gp && pdf_date $OUT/fig_precision.pdf"
+add_job "fig precision" "$OUT/fig_precision.png" "$prec_inputs" "gnuplot -e \"data='$DATA'; out='$OUT'; precision_gaits='$PRECISION_GAITS'\" figures/fig_precision.gp && $PDF_DATE $OUT/fig_precision.pdf"
 N_ALL=${#J_NAME[@]}
 if [ $DATA_ONLY = 1 ]; then
     N_TABLE=$N_SIM
@@ -278,15 +275,14 @@ fi
 # Up to date: the target exists and is newer than every input, and the job's last
 # successful command (LOGS/NAME.cmd) is this one (so another GAIT_DIR, SPEEDS or gait
 # counts as a change).
-job_log() {
-    echo "$LOGS/$(echo "${J_NAME[$1]}" | tr ' ' '_').log"
+job_stem() {
+    echo "${J_NAME[$1]}" | tr ' ' '_'
 }
 fresh() {
     local target=$1 inputs=$2 k=$3 f stamp
     [ $FORCE = 0 ] || return 1
     [ -f "$target" ] || return 1
-    stamp=$(job_log "$k")
-    stamp=${stamp%.log}.cmd
+    stamp=$LOGS/$(job_stem "$k").cmd
     [ -f "$stamp" ] && [ "$(cat "$stamp")" = "${J_CMD[k]}" ] || return 1
     for f in $inputs; do
         [ -e "$f" ] || return 1
@@ -296,116 +292,46 @@ fresh() {
 }
 
 # ------------------------------------------------------------ running
-TTY=0
-[ -t 1 ] && TTY=1
+# Each stage's stale jobs go to one job list, which experiments/scripts/jobs.sh runs
+# (GNU parallel, JOBS at a time; HORSE_JOBS_ON spreads them over machines or a Slurm
+# cluster, README "More than one machine"). Interrupted or failed, the finished jobs
+# are kept: a rerun continues.
 T0=$SECONDS
-declare -A PID_JOB=()
-declare -A JOB_T0=()
 DONE=0
 SKIPPED=0
-FAILED=""
-TOTAL=$N_ALL
 
-status_line() {
-    [ $TTY = 1 ] || return 0
-    local running="" p
-    for p in "${!PID_JOB[@]}"; do running+=" [${J_NAME[${PID_JOB[$p]}]}]"; done
-    printf '\r\033[K[%d/%d] %3ds%s' "$((DONE + SKIPPED))" "$TOTAL" "$((SECONDS - T0))" "$running"
-}
-
-say() {
-    [ $TTY = 1 ] && printf '\r\033[K'
-    echo "$*"
-}
-
-on_interrupt() {
-    local p
-    for p in "${!PID_JOB[@]}"; do kill "$p" 2>/dev/null; done
-    wait 2>/dev/null
-    say "figures: interrupted; finished jobs are kept (rerun to continue)"
-    exit 130
-}
-trap on_interrupt INT TERM
-
-start_job() {
-    local k=$1 log
-    log="$LOGS/$(echo "${J_NAME[k]}" | tr ' ' '_').log"
-    ( eval "${J_CMD[k]}" ) >"$log" 2>&1 &
-    PID_JOB[$!]=$k
-    JOB_T0[$k]=$SECONDS
-}
-
-# Wait for one running job and record it (bash >= 5.1 for wait -n -p).
-reap() {
-    local pid="" rc k log p
-    if [ $TTY = 1 ]; then
-        # Poll once a second, so that the status line's clock runs.
-        while [ -z "$pid" ]; do
-            for p in "${!PID_JOB[@]}"; do
-                if ! kill -0 "$p" 2>/dev/null; then
-                    pid=$p
-                    break
-                fi
-            done
-            [ -n "$pid" ] || { sleep 1; status_line; }
-        done
-        wait "$pid"
-        rc=$?
-    else
-        while [ -z "$pid" ]; do
-            wait -n -p pid
-            rc=$?
-            [ -n "$pid" ] && [ -n "${PID_JOB[$pid]+x}" ] || pid=""
-        done
-    fi
-    k=${PID_JOB[$pid]}
-    unset "PID_JOB[$pid]"
-    log="$LOGS/$(echo "${J_NAME[k]}" | tr ' ' '_').log"
-    if [ $rc -ne 0 ] || [ ! -f "${J_TARGET[k]}" ]; then
-        say "FAILED ${J_NAME[k]} (exit $rc): ${J_CMD[k]}"
-        sed 's/^/    /' "$log" | tail -n 20
-        FAILED+=" [${J_NAME[k]}]"
-    else
-        DONE=$((DONE + 1))
-        printf '%s\n' "${J_CMD[k]}" >"${log%.log}.cmd"
-        say "done   ${J_NAME[k]} ($((SECONDS - ${JOB_T0[$k]})) s)"
-    fi
-    status_line
-}
-
-# Run jobs [from, to) with at most JOBS at a time.
+# Run jobs [from, to).
 run_range() {
-    local from=$1 to=$2 k f
+    local from=$1 to=$2 k f list=$LOGS/stage-$1.jobs missing=0 rc
+    : >"$list" || die "cannot write $list"
     for ((k = from; k < to; k++)); do
-        [ -z "$FAILED" ] || break
         if fresh "${J_TARGET[k]}" "${J_INPUTS[k]}" "$k"; then
             SKIPPED=$((SKIPPED + 1))
-            say "fresh  ${J_NAME[k]}"
+            echo "fresh  ${J_NAME[k]}"
             continue
         fi
         for f in ${J_INPUTS[k]}; do
             if [ ! -e "$f" ]; then
-                say "FAILED ${J_NAME[k]}: its input $f does not exist"
-                FAILED+=" [${J_NAME[k]}]"
+                echo "FAILED ${J_NAME[k]}: its input $f does not exist"
+                missing=1
                 continue 2
             fi
         done
-        while [ ${#PID_JOB[@]} -ge "$JOBS" ]; do reap; done
-        start_job "$k"
-        status_line
+        printf '%s\t%s\t%s\n' "$(job_stem "$k")" "${J_TARGET[k]}" "${J_CMD[k]}" >>"$list"
+        DONE=$((DONE + 1))
     done
-    while [ ${#PID_JOB[@]} -gt 0 ]; do reap; done
-    if [ -n "$FAILED" ]; then
-        echo "figures: failed:$FAILED (logs in $LOGS/)" >&2
-        exit 1
-    fi
+    [ $missing = 0 ] || die "failed: a job's input is missing (logs in $LOGS/)"
+    bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$LOGS"
+    rc=$?
+    rm -f "$list"
+    [ $rc -eq 0 ] || die "failed (logs in $LOGS/; rerun to continue)"
 }
+trap 'echo "figures: interrupted; finished jobs are kept (rerun to continue)" >&2; exit 130' INT TERM
 
 echo "figures: ${#GAITS[@]} gaits (${SPEEDS// /, } m/s), $HORSE, $JOBS parallel jobs, into $OUT/"
 run_range 0 "$N_SIM"
 run_range "$N_SIM" "$N_TABLE"
 run_range "$N_TABLE" "$N_ALL"
-[ $TTY = 1 ] && printf '\r\033[K'
 
 # ------------------------------------------------------------ summary
 echo "figures: $DONE jobs run, $SKIPPED up to date, $((SECONDS - T0)) s"
