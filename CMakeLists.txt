@@ -162,6 +162,7 @@ add_library(horse_analysis STATIC
     experiments/lib/search_genes.c
     experiments/lib/search_checkpoint.c
     experiments/lib/search_progress.c
+    experiments/lib/search_run.c
     experiments/lib/strides.c
     experiments/lib/stability.c
     experiments/lib/interrupt.c
@@ -175,7 +176,10 @@ add_library(horse_analysis STATIC
     experiments/lib/gait_metrics.c
     experiments/lib/contact_metrics.c
     experiments/lib/stride_map.c
-    experiments/lib/orbit_core.c)
+    experiments/lib/orbit_core.c
+    experiments/lib/family.c
+    experiments/lib/continuation.c
+    experiments/lib/branch_file.c)
 target_include_directories(horse_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/lib)
 target_link_libraries(horse_analysis PUBLIC horse_model horse_shooting PkgConfig::INIH PkgConfig::GSL
     Threads::Threads m)
@@ -208,7 +212,8 @@ add_library(horse_cli STATIC
     experiments/cli/regress.c
     experiments/cli/touchdown.c
     experiments/cli/orbit.c
-    experiments/cli/continuation.c)
+    experiments/cli/continuation.c
+    experiments/cli/continuation_verify.c)
 target_include_directories(horse_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli)
 target_link_libraries(horse_cli PUBLIC horse_analysis)
 horse_warnings(horse_cli)

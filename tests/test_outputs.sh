@@ -156,6 +156,16 @@ check "SIGINT exits 130" test $? -eq 130
 check "SIGINT leaves the old output" test "$(cat kept.csv)" = old
 no_temp_files . "SIGINT"
 
+# --- an output in a missing folder is an error naming the folder (as for cp), and
+# makes no folder; a command's own output folder (--out DIR) is made
+run 2 "--out into a missing folder" -- simulate "$example" --time 0.1 --out no/such/dir/o.csv
+contains err "no folder no/such/dir" "the missing folder is named"
+check "no folder is left behind" test ! -e no
+run 2 "--out under a file" -- simulate "$example" --time 0.1 --out out/o.csv
+contains err "out is not a folder" "a file in the way is named"
+run 0 "horse sequence makes its own --out folder" -- sequence "$galloping" --transient 1 --time 3 --out made/by/sequence
+check "the output folder was made" test -s made/by/sequence/sequence.csv
+
 # --- gait files saved on Windows: CRLF line ends and a UTF-8 BOM
 run 0 "the LF gait" -- "${sim[@]}" --out lf.csv
 { printf '\357\273\277'; sed 's/$/\r/' gait.ini; } >windows.ini

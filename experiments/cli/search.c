@@ -33,6 +33,7 @@
 #include "search_ga.h"
 #include "search_genes.h"
 #include "search_progress.h"
+#include "search_run.h"
 #include "search_state.h"
 #include "stability.h"
 #include "strides.h"
@@ -549,132 +550,38 @@ int cmd_search(int argc, char **argv)
         return HORSE_EXIT_FAILURE;
     }
 
-    size_t n = (size_t)s.population, ng = (size_t)s.n_genes;
-    double *pop = malloc(n * ng * sizeof *pop);
-    double *next = malloc(n * ng * sizeof *next);
-    eval_result *res = calloc(n, sizeof *res);
-    eval_result *next_res = calloc(n, sizeof *next_res);
-    int *keep = calloc(n, sizeof *keep);
-    int *todo = calloc(n, sizeof *todo);
-    if (!pop || !next || !res || !next_res || !keep || !todo) {
-        fprintf(stderr, "horse search: out of memory\n");
-        rc = HORSE_EXIT_FAILURE;
-        goto done;
-    }
-
-    int done_gens = 0;
-    if (a.resume) {
-        char ckpt_err[2048];
-        if (search_read_checkpoint(&s, ckpt, &done_gens, pop, res, ckpt_err,
-                                   sizeof ckpt_err) != 0) {
-            fprintf(stderr, "horse search: --resume: %s\n", ckpt_err);
-            rc = HORSE_EXIT_BAD_INPUT;
-            goto done;
-        }
-        if (done_gens > s.generations && !a.quiet)
-            fprintf(stderr,
-                    "horse search: the checkpoint already holds %d generations (more than "
-                    "--generations %d); its best is written\n",
-                    done_gens, s.generations);
-    }
-
     interrupt_install();
     progress pr;
     memset(&pr, 0, sizeof pr);
     pr.out = stderr;
     pr.show = !a.quiet && isatty(STDERR_FILENO);
-    pr.t_start = search_now();
-    pr.evals_left = 0;
-    if (done_gens == 0)
-        pr.evals_left = (long)n;
-    if (s.generations > (done_gens > 0 ? done_gens : 1))
-        pr.evals_left += (long)(s.generations - (done_gens > 0 ? done_gens : 1)) *
-                         (long)(n - ELITES);
-
-    double best = NAN;
-    if (done_gens == 0) {
-        search_first_generation(&s, pop);
-        for (size_t i = 0; i < n; i++)
-            todo[i] = (int)i;
-        search_show_progress(&pr, 1, s.generations, best, 0, 1);
-        int e = search_evaluate_all(&s, pop, res, todo, (int)n, threads, &pr, 1, best);
-        if (e < 0) {
-            search_end_progress(&pr);
-            fprintf(stderr, "horse search: out of memory\n");
-            rc = HORSE_EXIT_FAILURE;
-            goto done;
-        }
-        if (e > 0) {
-            search_end_progress(&pr);
-            rc = interrupted(&a, ckpt, 0, argc, argv);
-            goto done;
-        }
-        done_gens = 1;
-        if (search_write_checkpoint(&s, ckpt, done_gens, pop, res, err, sizeof err) != 0) {
-            search_end_progress(&pr);
-            if (interrupt_signal()) {   /* the interrupt came while it was written */
-                rc = interrupted(&a, ckpt, 0, argc, argv);
-                goto done;
-            }
-            fprintf(stderr, "horse search: %s\n", err);
-            rc = HORSE_EXIT_FAILURE;
-            goto done;
-        }
+    static search_run_result run;
+    rc = search_run(&s, ckpt, a.resume, threads, &pr, &run);
+    if (rc == HORSE_EXIT_BAD_INPUT) {
+        fprintf(stderr, "horse search: --resume: %s\n", run.err);
+        goto done;
+    } else if (rc > 128) {
+        rc = interrupted(&a, ckpt, run.done, argc, argv);
+        goto done;
+    } else if (rc) {
+        fprintf(stderr, "horse search: %s\n", run.err);
+        goto done;
     }
-    best = res[search_best_index(res, (int)n)].fitness;
-
-    for (int g = done_gens; g < s.generations; g++) {
-        if (search_stopped()) {
-            search_end_progress(&pr);
-            rc = interrupted(&a, ckpt, done_gens, argc, argv);
-            goto done;
-        }
-        search_next_generation(&s, g, pop, res, next, next_res, keep);
-        int n_todo = 0;
-        for (size_t i = 0; i < n; i++)
-            if (!keep[i])
-                todo[n_todo++] = (int)i;
-        search_show_progress(&pr, g + 1, s.generations, best, 0, 1);
-        int e = search_evaluate_all(&s, next, next_res, todo, n_todo, threads, &pr, g + 1, best);
-        if (e < 0) {
-            search_end_progress(&pr);
-            fprintf(stderr, "horse search: out of memory\n");
-            rc = HORSE_EXIT_FAILURE;
-            goto done;
-        }
-        if (e > 0) {
-            search_end_progress(&pr);
-            rc = interrupted(&a, ckpt, done_gens, argc, argv);
-            goto done;
-        }
-        double *tp = pop;
-        pop = next;
-        next = tp;
-        eval_result *tr = res;
-        res = next_res;
-        next_res = tr;
-        done_gens = g + 1;
-        if (search_write_checkpoint(&s, ckpt, done_gens, pop, res, err, sizeof err) != 0) {
-            search_end_progress(&pr);
-            if (interrupt_signal()) {   /* the old checkpoint stands */
-                rc = interrupted(&a, ckpt, g, argc, argv);
-                goto done;
-            }
-            fprintf(stderr, "horse search: %s\n", err);
-            rc = HORSE_EXIT_FAILURE;
-            goto done;
-        }
-        best = res[search_best_index(res, (int)n)].fitness;
-        search_show_progress(&pr, g + 1, s.generations, best, 0, 1);
+    if (run.done > s.generations) {
+        if (!a.quiet)
+            fprintf(stderr,
+                    "horse search: the checkpoint already holds %d generations (more than "
+                    "--generations %d); its best is written\n",
+                    run.done, s.generations);
+        s.generations = run.done;   /* a checkpoint that went further: report what it holds */
     }
-    search_end_progress(&pr);
-    double ga_wall = search_now() - pr.t_start;
-    if (done_gens > s.generations)
-        s.generations = done_gens;   /* a checkpoint that went further: report what it holds */
+    double ga_wall = run.wall_s;
+    size_t ng = (size_t)s.n_genes;
+    eval_result *res = run.res;
 
     /* The best of the last generation (the elites make it the best ever). */
-    int b = search_best_index(res, (int)n);
-    const double *x = pop + (size_t)b * ng;
+    int b = run.best;
+    const double *x = run.pop + (size_t)b * ng;
     if (pr.show) {
         fprintf(stderr, "checking the stability of the best (%g s run) ...",
                 STAB_TRANSIENT + (STAB_CYCLES + 3) * STRIDE_PERIOD);
@@ -685,7 +592,7 @@ int cmd_search(int argc, char **argv)
     if (pr.show)
         fputs("\r\033[K", stderr);
     if (intr) {
-        rc = interrupted(&a, ckpt, done_gens, argc, argv);
+        rc = interrupted(&a, ckpt, run.done, argc, argv);
         goto done;
     }
 
@@ -727,11 +634,6 @@ int cmd_search(int argc, char **argv)
     rc = HORSE_EXIT_OK;
 
 done:
-    free(pop);
-    free(next);
-    free(res);
-    free(next_res);
-    free(keep);
-    free(todo);
+    search_run_free(&run);
     return rc;
 }

@@ -156,6 +156,32 @@ static int examine(const char *path, char *target, size_t n, int *special, int *
     return 0;
 }
 
+/* The folder of path: made if missing when make (a command's own output folder),
+ * else it must exist, as for cp and tee: a typo in a path must not leave folders
+ * behind and a result where nobody looks. 0, else -1 with a message. */
+static int parent_folder(const char *path, int make, char *err, size_t errlen)
+{
+    char parent[4096];
+    snprintf(parent, sizeof parent, "%s", path);
+    char *slash = strrchr(parent, '/');
+    if (!slash || slash == parent)
+        return 0;
+    *slash = '\0';
+    if (make)
+        return out_mkdir(parent, err, errlen);
+    struct stat st;
+    if (stat(parent, &st) != 0) {
+        snprintf(err, errlen, "%s: cannot write it: no folder %s (%s)", path, parent,
+                 strerror(errno));
+        return -1;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        snprintf(err, errlen, "%s: cannot write it: %s is not a folder", path, parent);
+        return -1;
+    }
+    return 0;
+}
+
 int out_file_check(const char *dir, const char *name, char *err, size_t errlen)
 {
     char path[4096], target[4096];
@@ -163,6 +189,8 @@ int out_file_check(const char *dir, const char *name, char *err, size_t errlen)
         return -1;
     if (!dir && strcmp(path, "-") == 0)
         return 0;
+    if (!dir && parent_folder(path, 0, err, errlen) != 0)
+        return -1;
     int special, exists;
     struct stat st;
     return examine(path, target, sizeof target, &special, &exists, &st, err, errlen);
@@ -196,15 +224,8 @@ int out_file_open(out_file *o, const char *dir, const char *name, char *err, siz
         memcpy(o->target, "-", 2);
         return 0;
     }
-    /* The directory is created if missing. */
-    char parent[sizeof o->path];
-    memcpy(parent, o->path, sizeof parent);
-    char *slash = strrchr(parent, '/');
-    if (slash && slash != parent) {
-        *slash = '\0';
-        if (out_mkdir(parent, err, errlen) != 0)
-            return -1;
-    }
+    if (parent_folder(o->path, dir != NULL, err, errlen) != 0)
+        return -1;
     int special, exists;
     struct stat st;
     if (examine(o->path, o->target, sizeof o->target, &special, &exists, &st, err, errlen) != 0)

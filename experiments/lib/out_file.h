@@ -32,13 +32,15 @@ typedef struct out_file {
 void out_file_input(const char *path);
 
 /* Check, before the work, that DIR/NAME (dir may be NULL: name is the path)
- * may be written: not an input, not a symlink loop. 0, else -1 and a message. */
+ * may be written: not an input, not a symlink loop, and (dir NULL) its folder
+ * exists. 0, else -1 and a message. */
 int out_file_check(const char *dir, const char *name, char *err, size_t errlen);
 
 /* 1 if path is "-" or names this process's standard output. */
 int out_file_is_stdout(const char *path);
 
-/* Open DIR/NAME for writing, creating its directory if missing. 0 on
+/* Open DIR/NAME for writing. DIR, a command's own output folder, is made if
+ * missing; with dir NULL the folder of NAME must exist (as for cp). 0 on
  * success, else -1 with a message naming the path in err. */
 int out_file_open(out_file *o, const char *dir, const char *name, char *err, size_t errlen);
 
