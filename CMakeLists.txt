@@ -78,8 +78,9 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 find_package(Threads REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 
+option(HORSE_WERROR "Warnings are errors (CI builds so)" OFF)
 function(horse_warnings target)
-    target_compile_options(${target} PRIVATE -Wall -Wextra)
+    target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${HORSE_WERROR}>:-Werror>)
 endfunction()
 
 # The controller: plain C, no Simbody, no I/O.
@@ -179,7 +180,8 @@ add_library(horse_analysis STATIC
     experiments/lib/orbit_core.c
     experiments/lib/family.c
     experiments/lib/continuation.c
-    experiments/lib/branch_file.c)
+    experiments/lib/branch_file.c
+    experiments/lib/stride_modes.c)
 target_include_directories(horse_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/lib)
 target_link_libraries(horse_analysis PUBLIC horse_model horse_shooting PkgConfig::INIH PkgConfig::GSL
     Threads::Threads m)
@@ -234,9 +236,7 @@ function(horse_c_test name source labels timeout)
     set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
 endfunction()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_controller.c)
-    horse_c_test(test_controller tests/test_controller.c "unit;control;quick" 60 horse_control)
-endif()
+horse_c_test(test_controller tests/test_controller.c "unit;control;quick" 60 horse_control)
 
 horse_c_test(test_gait_file tests/test_gait_file.c "unit;experiments;quick" 60 horse_analysis)
 horse_c_test(test_stability tests/test_stability.c "unit;experiments;quick" 60 horse_analysis)
@@ -352,9 +352,7 @@ foreach(mode bands known_differences)
 endforeach()
 set_tests_properties(test_known_differences PROPERTIES DEPENDS test_bands)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_physics.c)
-    horse_c_test(test_physics tests/test_physics.c "physics;model;quick" 900 horse_model)
-endif()
+horse_c_test(test_physics tests/test_physics.c "physics;model;quick" 900 horse_model)
 
 # MuJoCo against Simbody: mass properties, the response to a known torque,
 # and the first strides of a gallop (tests/test_mujoco.c).
@@ -367,16 +365,16 @@ if(HORSE_WITH_MUJOCO)
     set_tests_properties(test_mujoco PROPERTIES LABELS "physics;model;mujoco" TIMEOUT 600)
 endif()
 
-# test_shooting: the solver on flows with a known cycle. test_orbit: (a) the
-# reference records a stable cycle for every gait of the table; (b) each gait of
-# HORSE_ORBIT_SPEEDS has a converged orbit with all non-trivial multipliers
-# inside the unit circle, (c) a run started from the orbit's --write-start
-# file stays on it, and (d) its largest multiplier is the reference file's.
-# HORSE_ORBIT_SPEEDS: gaits of the table (HORSE_TABLE_DIR) whose period-1 orbit Newton
-# converges on from one stride. By default 6.8 m/s, the gait of Fig. 7 (about 12
-# minutes on a shared 2-core machine). At 5.2 and 7.8 m/s (b)-(e) pass, but Newton
-# found no period-1 cycle on the soft ground from the gait's start (at 1e-8); the
-# table's other multipliers are in tests/reference/results.csv (docs/orbit.md).
+# test_shooting: the solver on flows with a known cycle. test_orbit (tests/test_orbit.sh
+# states its checks): (a) the reference records a stable cycle for every gait of the
+# table; for each gait of HORSE_ORBIT_SPEEDS, (b) the orbit converges with every
+# non-trivial multiplier inside the unit circle, (c) a run from its --write-start file
+# stays on it, (d) its largest multiplier is the reference file's, (e) a small
+# disturbance decays at that multiplier and (f) the Fig. 7 recovery at the soft
+# ground's. HORSE_ORBIT_SPEEDS: by default 6.8 m/s, the gait of Fig. 7. At 5.2 and
+# 7.8 m/s (b)-(f) pass, but Newton found no period-1 cycle on the soft ground from the
+# gait's start (at 1e-8); the table's other multipliers are in
+# tests/reference/results.csv (docs/orbit.md).
 set(HORSE_ORBIT_SPEEDS 6.8 CACHE STRING "Gait speeds test_orbit converges the orbit of")
 horse_c_test(test_shooting tests/test_shooting.c "unit;orbit;quick" 60 horse_shooting)
 add_test(NAME test_orbit

@@ -18,6 +18,7 @@
 #include "orbit_core.h"
 #include "shooting.h"
 #include "stride_map.h"
+#include "stride_modes.h"
 
 #define MAX_CUTS STRIDE_MAP_MAX_CUTS
 
@@ -195,6 +196,11 @@ static int parse_args(int argc, char **argv, orbit_args *a)
 
 /* ------------------------------------------------------------ --follow */
 
+/* The mode fit of --follow: singular values below this times the largest are the
+ * integrator's noise; at most this many modes. */
+#define FOLLOW_MODES_TOL 1e-4
+#define FOLLOW_MODES_MAX 6
+
 static int follow_failure(int status, const horse_result *r)
 {
     fprintf(stderr, "horse orbit: --follow: %s (%s at t = %.4f s)\n", r->reason,
@@ -209,6 +215,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
     horse_sim_initial_state(sim, &s);
     double prev[SHOOT_MAX_DIM], cur[SHOOT_MAX_DIM];
     double drift[1001], t_td[1002];
+    static double states[1001][SHOOT_MAX_DIM];   /* the touchdown states, for the mode fit */
     int n_prev = 0;
     for (int k = 0; k <= a->follow; k++) {
         if (interrupt_signal()) {
@@ -225,6 +232,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
         if (st != HORSE_STOPPED)
             return follow_failure(st, &r);
         int n = stride_map_pack(&e, cur);
+        memcpy(states[k], cur, sizeof cur);
         t_td[k] = e.t;
         if (k > 0) {
             if (n != n_prev) {
@@ -266,11 +274,30 @@ static int follow(const orbit_args *a, horse_sim *sim)
         if (m >= 2 && den > 0)
             decay = exp((m * skl - sk * sl) / den);
     }
+    /* The leading multipliers from the same touchdowns (stride_modes.h): states
+     * fit_from - 1 .. n. */
+    stride_modes sm;
+    int k0 = a->fit_from - 1;
+    int fit = stride_modes_fit(&states[k0][0], SHOOT_MAX_DIM, n + 1 - k0, n_prev,
+                               FOLLOW_MODES_TOL, FOLLOW_MODES_MAX, &sm);
     if (a->json) {
         printf("{\"gait\": ");
         cli_json_string(stdout, a->gait);
         printf(", \"accuracy\": ");
         cli_json_number(stdout, a->accuracy);
+        printf(", \"modes\": {\"fitted\": %s", fit == 0 ? "true" : "false");
+        if (fit == 0) {
+            printf(", \"rank\": %d, \"fit_residual\": ", sm.rank);
+            cli_json_number(stdout, sm.fit_residual);
+            printf(", \"max_modulus\": ");
+            cli_json_number(stdout, sm.max_modulus);
+            printf(", \"kind\": \"%s\", \"multipliers\": [",
+                   stride_modes_kind(sm.re[0], sm.im[0]));
+            for (int j = 0; j < sm.rank; j++)
+                printf("%s[%.9g, %.9g]", j ? ", " : "", sm.re[j], sm.im[j]);
+            printf("]");
+        }
+        printf("}");
         printf(", \"cycles\": [");
         for (int k = 0; k < n; k++) {
             printf("%s{\"cycle\": %d, \"t_touchdown\": %.12g, \"duration\": %.12g, \"drift\": ",
@@ -292,6 +319,16 @@ static int follow(const orbit_args *a, horse_sim *sim)
                    drift[k]);
         printf("max drift %.3e; mean decay per cycle %.6f (least-squares slope of ln drift, "
                "cycles %d-%d)\n", max_drift, decay, a->fit_from, n);
+        if (fit == 0) {
+            printf("leading multipliers fitted to the touchdowns %d-%d (%d modes, fit residual "
+                   "%.2e): max |multiplier| %.6f, %s;", a->fit_from - 1, n, sm.rank,
+                   sm.fit_residual, sm.max_modulus, stride_modes_kind(sm.re[0], sm.im[0]));
+            for (int j = 0; j < sm.rank; j++)
+                printf(" %.6f%+.6fi", sm.re[j], sm.im[j]);
+            printf("\n");
+        } else {
+            printf("no multipliers fitted: %s\n", sm.err);
+        }
     }
     return HORSE_EXIT_OK;
 }

@@ -1,0 +1,205 @@
+/* Leading Floquet multipliers from simulation (stride_modes.h). */
+#include "stride_modes.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "interrupt.h"
+#include "shooting.h"
+#include "status.h"
+#include "stride_map.h"
+
+const char *stride_modes_kind(double re, double im)
+{
+    if (fabs(im) > 1e-6 * hypot(re, im))
+        return "complex";
+    return re < 0 ? "real -" : "real +";
+}
+
+/* The packed touchdown states x_0..x_{k-1} (row k of x, dim entries each). */
+static int sample(horse_sim *sim, const horse_state *from, int skip, int k, double *x,
+                  int *dim, stride_modes *out)
+{
+    horse_state s = *from, e;
+    horse_result r;
+    for (int j = -skip; j < k; j++) {
+        if (interrupt_signal())
+            return 128 + interrupt_signal();
+        int st = horse_sim_advance(sim, &s, STRIDE_LIMIT, HORSE_UNTIL_HIND1_TOUCHDOWN, &e, NULL,
+                                   NULL, &r);
+        if (st == HORSE_FELL) {
+            snprintf(out->err, sizeof out->err, "the horse fell at t = %.4f s: %s", r.t_end,
+                     r.reason);
+            return ANALYSIS_FELL;
+        }
+        if (st != HORSE_STOPPED) {
+            snprintf(out->err, sizeof out->err, "no hind1 touchdown within %g s after t = %.4f s",
+                     STRIDE_LIMIT, s.t);
+            return ANALYSIS_FAILED;
+        }
+        if (j >= 0) {
+            double v[SHOOT_MAX_DIM];
+            int n = stride_map_pack(&e, v);
+            if (j > 0 && n != *dim) {
+                snprintf(out->err, sizeof out->err, "touchdown %d has another discrete state "
+                                                    "than the one before", j);
+                return ANALYSIS_FAILED;
+            }
+            *dim = n;
+            memcpy(x + (size_t)j * SHOOT_MAX_DIM, v, sizeof v);
+        }
+        s = e;
+    }
+    return ANALYSIS_OK;
+}
+
+int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int strides,
+                          double rel_tol, int rank_max, stride_modes *out)
+{
+    memset(out, 0, sizeof *out);
+    out->max_modulus = NAN;
+    if (strides < 2) {
+        snprintf(out->err, sizeof out->err, "needs at least 2 strides");
+        return ANALYSIS_BAD_INPUT;
+    }
+    int k = strides + 2, n = 0;
+    double *x = malloc((size_t)k * SHOOT_MAX_DIM * sizeof *x);
+    if (!x) {
+        snprintf(out->err, sizeof out->err, "out of memory");
+        return ANALYSIS_FAILED;
+    }
+    int rc = sample(sim, from, skip, k, x, &n, out);
+    if (rc == ANALYSIS_OK)
+        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out);
+    free(x);
+    return rc;
+}
+
+int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, int rank_max,
+                     stride_modes *out)
+{
+    memset(out, 0, sizeof *out);
+    out->max_modulus = NAN;
+    int m = k - 2;
+    if (m < 2 || n < 1 || rank_max < 1 || rank_max > STRIDE_MODES_MAX) {
+        snprintf(out->err, sizeof out->err, "needs at least 4 touchdown states and 1..%d modes",
+                 STRIDE_MODES_MAX);
+        return ANALYSIS_BAD_INPUT;
+    }
+    double *X = malloc((size_t)n * m * sizeof *X);  /* n x m, column j = d_j */
+    double *Y = malloc((size_t)n * m * sizeof *Y);  /* column j = d_{j+1} */
+    double *scale = malloc((size_t)n * sizeof *scale);
+    int rc = ANALYSIS_OK;
+    if (!X || !Y || !scale) {
+        snprintf(out->err, sizeof out->err, "out of memory");
+        rc = ANALYSIS_FAILED;
+        goto done;
+    }
+    out->dim = n;
+    out->strides = m;
+    /* Each entry scaled by its largest difference, so that metres, radians and
+     * seconds weigh alike in the SVD (the eigenvalues of a full-rank fit do not
+     * depend on it; the truncation does). */
+    for (int i = 0; i < n; i++) {
+        scale[i] = 0.0;
+        for (int j = 0; j + 1 < k; j++)
+            scale[i] = fmax(scale[i], fabs(x[(size_t)(j + 1) * stride + i] -
+                                           x[(size_t)j * stride + i]));
+        if (!(scale[i] > 0))
+            scale[i] = 1.0;
+    }
+    out->first_diff = out->last_diff = 0.0;
+    for (int j = 0; j < m; j++)
+        for (int i = 0; i < n; i++) {
+            double d0 = x[(size_t)(j + 1) * stride + i] - x[(size_t)j * stride + i];
+            double d1 = x[(size_t)(j + 2) * stride + i] -
+                        x[(size_t)(j + 1) * stride + i];
+            X[(size_t)i * m + j] = d0 / scale[i];
+            Y[(size_t)i * m + j] = d1 / scale[i];
+            if (j == 0)
+                out->first_diff = fmax(out->first_diff, fabs(d0));
+            if (j == m - 1)
+                out->last_diff = fmax(out->last_diff, fabs(d1));
+        }
+    /* X = U S V^T (thin; X is overwritten by the SVD). */
+    int p = n < m ? n : m;
+    double *Xc = malloc((size_t)n * m * sizeof *Xc);
+    double *U = malloc((size_t)n * p * sizeof *U), *S = malloc((size_t)p * sizeof *S);
+    double *VT = malloc((size_t)p * m * sizeof *VT), *work = malloc((size_t)p * sizeof *work);
+    if (!Xc || !U || !S || !VT || !work) {
+        snprintf(out->err, sizeof out->err, "out of memory");
+        rc = ANALYSIS_FAILED;
+        goto svd_done;
+    }
+    memcpy(Xc, X, (size_t)n * m * sizeof *Xc);
+    if (LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'S', n, m, Xc, m, S, U, p, VT, m, work) != 0 ||
+        !(S[0] > 0)) {
+        snprintf(out->err, sizeof out->err, "the SVD of the stride differences failed");
+        rc = ANALYSIS_FAILED;
+        goto svd_done;
+    }
+    int r = 0;
+    while (r < p && r < rank_max && r < m - 1 && S[r] > rel_tol * S[0])
+        r++;
+    out->rank = r;
+    out->sigma_ratio = S[r - 1] / S[0];
+    /* A~ = U_r^T Y V_r S_r^-1 (r x r), the fitted map on the modes' span. */
+    double A[STRIDE_MODES_MAX * STRIDE_MODES_MAX];
+    for (int a = 0; a < r; a++)
+        for (int b = 0; b < r; b++) {
+            double sum = 0.0;
+            for (int i = 0; i < n; i++) {
+                double yv = 0.0;
+                for (int j = 0; j < m; j++)
+                    yv += Y[(size_t)i * m + j] * VT[(size_t)b * m + j];
+                sum += U[(size_t)i * p + a] * yv;
+            }
+            A[a * r + b] = sum / S[b];
+        }
+    /* The fit's residual on the data: Y against U_r A~ U_r^T X. */
+    double num = 0.0, den = 0.0;
+    for (int j = 0; j < m; j++) {
+        double c[STRIDE_MODES_MAX], ac[STRIDE_MODES_MAX];
+        for (int a = 0; a < r; a++) {
+            c[a] = 0.0;
+            for (int i = 0; i < n; i++)
+                c[a] += U[(size_t)i * p + a] * X[(size_t)i * m + j];
+        }
+        for (int a = 0; a < r; a++) {
+            ac[a] = 0.0;
+            for (int b = 0; b < r; b++)
+                ac[a] += A[a * r + b] * c[b];
+        }
+        for (int i = 0; i < n; i++) {
+            double f = 0.0;
+            for (int a = 0; a < r; a++)
+                f += U[(size_t)i * p + a] * ac[a];
+            double y = Y[(size_t)i * m + j];
+            num += (y - f) * (y - f);
+            den += y * y;
+        }
+    }
+    out->fit_residual = den > 0 ? sqrt(num / den) : NAN;
+    int trivial;
+    double alignment;
+    if (shoot_eigenvalues(r, A, NULL, out->re, out->im, &trivial, &alignment) != 0) {
+        snprintf(out->err, sizeof out->err, "LAPACK found no eigenvalues of the fitted map");
+        rc = ANALYSIS_FAILED;
+        goto svd_done;
+    }
+    out->max_modulus = hypot(out->re[0], out->im[0]);
+svd_done:
+    free(Xc);
+    free(U);
+    free(S);
+    free(VT);
+    free(work);
+done:
+    free(X);
+    free(Y);
+    free(scale);
+    return rc;
+}
