@@ -4,9 +4,10 @@
 # Data: branch (default experiments/continuation/gallop-branch.csv, from make continuation);
 # verified (default experiments/continuation/gallop-branch-verified.csv, from make
 # continuation-verify), optional: the multipliers of some points re-evaluated at two FD steps
-# and two accuracies. When it exists, panel (c) draws filled only the verified points whose
-# four values agree, and the rest as small open grey points (unverified) or grey bars over
-# the four values (verified, disagreeing).
+# and two accuracies and estimated twice from simulation (two disturbances). When it
+# exists, panel (c) draws filled the verified points, whose two simulated values agree
+# (the first of them), with a bar over the four FD values; the checked ones whose
+# simulated values disagree as open points; the rest as small open grey points.
 figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
 if (!exists("branch")) branch = 'experiments/continuation/gallop-branch.csv'
@@ -43,7 +44,7 @@ do for [fmt in 'pdf png'] {
     set key top right reverse Left box lc rgb '#cccccc' samplen 1.5 width -4 font ''
     set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.02 left
     if (have_verified) {
-        set label 91 sprintf('{/*0.75 (c) filled: verified, its 4 values (FD 1e-5, 1e-4, 1e-6 at accuracy 1e-8; 1e-5 at 1e-10) agree within %s; bar: their range, wider; grey: not verified.}', tol) at screen 0.01, screen 0.065 left
+        set label 91 sprintf('{/*0.75 (c) filled: verified, the multiplier fitted to 40 simulated strides after two disturbances agrees within %s and in kind; bar: the FD monodromy at 4 settings; open: the two disagree; grey: not checked.}', tol) at screen 0.01, screen 0.065 left
     } else {
         set label 91 '{/*0.75 (c): not verified: one FD Jacobian a point (step 1e-5, accuracy 1e-8); make continuation-verify checks points.}' at screen 0.01, screen 0.065 left
     }
@@ -76,9 +77,9 @@ do for [fmt in 'pdf png'] {
     } else {
     set key bottom right width -4 font keyfont
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
-         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 6 ps 0.5 lw 0.5 lc rgb '#aaaaaa' title 'not verified', \
-         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 4 ps 0.7 lc rgb '#555555' title 'verified, disagree: range', \
-         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_accurate') : NaN) with points pt 7 ps 1.0 lc rgb '#b2182b' title 'verified: they agree'
+         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 6 ps 0.5 lw 0.5 lc rgb '#aaaaaa' title 'not checked', \
+         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN):(@m4min):(@m4max) with yerrorbars pt 7 ps 0.9 lc rgb '#b2182b' title 'verified (simulated); bar: FD range', \
+         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree'
     }
     unset label 1
     unset multiplot

@@ -3,7 +3,8 @@
 # nothing; --resume refuses a file made with other settings and, on the committed
 # experiments/continuation/gallop-branch-verified.csv, has nothing to compute (no
 # Newton, no Jacobian: seconds) and prints each point's verdict from the file; the
-# committed file's spread and agree columns follow from its moduli and its tolerance.
+# committed file's spread and agree columns follow from its moduli and its tolerance
+# (agree: the two simulated estimates within it, and of one kind).
 # Usage: test_continuation_verify.sh HORSE_BINARY SOURCE_DIR
 set -u
 horse=$1
@@ -57,20 +58,25 @@ if [ -f "$verified" ]; then
     n=$(grep -c '^point [0-9]*, U' "$tmp/out")
     [ "$n" -eq "$(echo "$points" | tr ',' '\n' | wc -l)" ]
     verdict $((1 - $?)) "--resume printed $n verdicts for points $points"
-    # spread = max - min of the four moduli; agree = spread and |base - stored| within the
-    # tolerance of the settings line.
+    # spread = max - min of the four FD moduli; agree = the two simulated moduli (a, b)
+    # within the tolerance of the settings line, and of one kind (real +, real -,
+    # complex: |im| > 1e-6 |mu|).
     tol=$(sed -n 's/^# settings:.*tolerance \([0-9.e+-]*\);.*/\1/p' "$verified")
     bad=$(awk -F, -v tol="$tol" '
+        function kind(re, im) { if ((im < 0 ? -im : im) > 1e-6 * sqrt(re * re + im * im)) return "c"
+                                return re < 0 ? "-" : "+" }
         /^#/ { next }
         !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
         {
             lo = 1e9; hi = -1e9
             split("base fd_large fd_small accurate", s, " ")
             for (k = 1; k <= 4; k++) { m = $c["max_modulus_" s[k]]; if (m < lo) lo = m; if (m > hi) hi = m }
-            d = $c["base_minus_stored"]; if (d < 0) d = -d
-            ag = (hi - lo <= tol && d <= tol)
+            d = $c["max_modulus_sim_b"] - $c["max_modulus_sim_a"]
+            ad = d < 0 ? -d : d
+            ag = (ad <= tol && kind($c["lead_re_sim_a"], $c["lead_im_sim_a"]) == kind($c["lead_re_sim_b"], $c["lead_im_sim_b"]))
             e = (hi - lo) - $c["spread"]; if (e < 0) e = -e    # spread has 4 digits
-            if (e > 1e-3 * (hi - lo) + 1e-9 || ag != $c["agree"])
+            f = d - $c["sim_b_minus_a"]; if (f < 0) f = -f
+            if (e > 1e-3 * (hi - lo) + 1e-9 || f > 1e-3 * ad + 1e-9 || ag != $c["agree"])
                 print "point " $c["point"]
         }' "$verified")
     [ -z "$bad" ]

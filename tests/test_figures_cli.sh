@@ -129,6 +129,8 @@ if [ -e "$work/s.ini" ]; then fail "orbit wrote a start file on bad input"; else
 
 # --- short real runs (2 s transient: the strides the search scores; few cycles)
 d="$work/data"
+# An output file's folder must exist (as for cp); a command's own --out DIR is made.
+mkdir -p "$d/sweep" "$d/cut" "$d/push" "$d/pull" "$d/step" "$work/td"
 run 0 "sequence" -- sequence "$gait" --transient 2 --frames 10 --out "$d/sequence"
 for f in sequence.csv sequence_segments.csv animation.csv animation_segments.csv; do
     exists "$d/sequence/$f" "sequence writes $f"

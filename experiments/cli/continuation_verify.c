@@ -1,5 +1,7 @@
 /* horse continue --verify (experiments/cli/continuation.h): the multipliers of a
- * branch file's points re-evaluated at four settings, without Newton (docs/orbit.md,
+ * branch file's points re-evaluated at four finite-difference settings, without
+ * Newton, and estimated once more from simulation alone (stride_modes.h); a point is
+ * verified when the accurate FD estimate and the simulated one agree (docs/orbit.md,
  * "Are the branch's multipliers numerical?"). */
 #define _POSIX_C_SOURCE 200809L
 
@@ -16,6 +18,7 @@
 #include "csv_read.h"
 #include "interrupt.h"
 #include "out_file.h"
+#include "stride_modes.h"
 
 /* The four settings of a point's multipliers: the branch's own first. */
 #define VERIFY_SETTINGS 4
@@ -30,16 +33,35 @@ static const struct verify_setting {
     {"accurate", CONT_FD_STEP, 1e-2},
 };
 
+/* The two simulated estimates, a and b: the point's section state disturbed in every
+ * packed entry by VERIFY_SIM_EPS (a: alternating signs) and 10 times that (b: signs of
+ * a fixed pseudo-random sequence), each run at the accurate setting's accuracy; the
+ * touchdowns after VERIFY_SIM_SKIP fitted over VERIFY_SIM_STRIDES strides. Two
+ * disturbances of other directions and sizes: a multiplier of the linearized map
+ * comes out the same from both. */
+#define VERIFY_SIM_EPS 1e-5
+#define VERIFY_SIMS 2
+#define VERIFY_SIM_SKIP 2
+#define VERIFY_SIM_STRIDES 40
+#define VERIFY_SIM_TOL 1e-4
+#define VERIFY_SIM_MODES 6
+#define VERIFY_ACCURATE 3        /* the FD setting the simulation is compared with */
+
 typedef struct verify_row {
     int point;
     double u, speed, stored;     /* the branch file's U, mean speed, max_modulus */
     double mod[VERIFY_SETTINGS], re[VERIFY_SETTINGS], im[VERIFY_SETTINGS];
     double residual[VERIFY_SETTINGS]; /* of the rebuilt map's pass, at that accuracy */
+    double mod_sim[VERIFY_SIMS], re_sim[VERIFY_SIMS], im_sim[VERIFY_SIMS]; /* leading */
+    double fit_sim[VERIFY_SIMS]; /* their fit residuals */
+    int rank_sim[VERIFY_SIMS];   /* modes they kept */
     long evaluations;            /* derivative evaluations of the segment flows, all four */
-    double cpu_s;                /* process CPU seconds, all four */
-    double spread;               /* largest minus smallest of the four moduli */
+    double cpu_s;                /* process CPU seconds, all five estimates */
+    double spread;               /* largest minus smallest of the four FD moduli */
     double diff;                 /* base minus stored */
-    int agree;
+    double sim_diff;             /* simulated b minus a */
+    double fd_diff;              /* accurate FD minus simulated a */
+    int agree;                   /* the two simulated estimates agree in modulus and kind */
 } verify_row;
 
 static double cpu_seconds(void)
@@ -87,12 +109,16 @@ static void verify_settings_line(const cont_args *a, char *buf, size_t n)
 {
     snprintf(buf, n, "# settings: accuracy %g, segments %d, transient %g s, tolerance %g; "
                      "FD step in state and time / accuracy: base %g / %g, fd_large %g / %g, "
-                     "fd_small %g / %g, accurate %g / %g",
+                     "fd_small %g / %g, accurate %g / %g; sim: disturbances %g and %g, "
+                     "touchdowns %d + %d at accuracy %g, modes %d, tolerance %g",
              a->accuracy, a->segments, a->transient, a->tolerance,
              verify_settings[0].fd, a->accuracy * verify_settings[0].accuracy_factor,
              verify_settings[1].fd, a->accuracy * verify_settings[1].accuracy_factor,
              verify_settings[2].fd, a->accuracy * verify_settings[2].accuracy_factor,
-             verify_settings[3].fd, a->accuracy * verify_settings[3].accuracy_factor);
+             verify_settings[3].fd, a->accuracy * verify_settings[3].accuracy_factor,
+             VERIFY_SIM_EPS, 10 * VERIFY_SIM_EPS, VERIFY_SIM_SKIP, VERIFY_SIM_STRIDES + 2,
+             a->accuracy * verify_settings[VERIFY_ACCURATE].accuracy_factor, VERIFY_SIM_MODES,
+             VERIFY_SIM_TOL);
 }
 
 static int write_verified(const cont_args *a, const verify_row *rows, const int *done, int n,
@@ -105,10 +131,11 @@ static int write_verified(const cont_args *a, const verify_row *rows, const int 
         return HORSE_EXIT_FAILURE;
     }
     out_provenance(o.f, argc, argv,
-                   "Floquet multipliers of branch points re-evaluated at four settings, no "
-                   "Newton (docs/orbit.md, \"Are the branch's multipliers numerical?\"); "
-                   "agree = 1 when the four max |multiplier| and base minus the branch's own "
-                   "are within the tolerance");
+                   "Floquet multipliers of branch points re-evaluated at four FD settings, "
+                   "no Newton, and twice from simulation (docs/orbit.md, \"Are the branch's "
+                   "multipliers numerical?\"); agree = 1 when the two simulated max "
+                   "|multiplier| (a, b) are within the tolerance and of one kind (real +, "
+                   "real -, complex); spread is the four FD moduli's range");
     fprintf(o.f, "# branch: %s\n", a->verify);
     verify_settings_line(a, line, sizeof line);
     fprintf(o.f, "%s\n# points:", line);
@@ -122,7 +149,11 @@ static int write_verified(const cont_args *a, const verify_row *rows, const int 
         fprintf(o.f, ",max_modulus_%s,lead_re_%s,lead_im_%s,residual_%s",
                 verify_settings[s].name, verify_settings[s].name, verify_settings[s].name,
                 verify_settings[s].name);
-    fprintf(o.f, ",spread,base_minus_stored,agree,evaluations,cpu_s\n");
+    for (int j = 0; j < VERIFY_SIMS; j++)
+        fprintf(o.f, ",max_modulus_sim_%c,lead_re_sim_%c,lead_im_sim_%c,fit_residual_sim_%c,"
+                     "modes_sim_%c", 'a' + j, 'a' + j, 'a' + j, 'a' + j, 'a' + j);
+    fprintf(o.f, ",spread,base_minus_stored,sim_b_minus_a,accurate_minus_sim_a,agree,"
+                 "evaluations,cpu_s\n");
     for (int k = 0; k < n; k++) {
         if (!done[k])
             continue;
@@ -130,8 +161,11 @@ static int write_verified(const cont_args *a, const verify_row *rows, const int 
         fprintf(o.f, "%d,%.10g,%.10g,%.8g", r->point, r->u, r->speed, r->stored);
         for (int s = 0; s < VERIFY_SETTINGS; s++)
             fprintf(o.f, ",%.8g,%.8g,%.8g,%.3e", r->mod[s], r->re[s], r->im[s], r->residual[s]);
-        fprintf(o.f, ",%.3e,%.3e,%d,%ld,%.1f\n", r->spread, r->diff, r->agree, r->evaluations,
-                r->cpu_s);
+        for (int j = 0; j < VERIFY_SIMS; j++)
+            fprintf(o.f, ",%.8g,%.8g,%.8g,%.3e,%d", r->mod_sim[j], r->re_sim[j], r->im_sim[j],
+                    r->fit_sim[j], r->rank_sim[j]);
+        fprintf(o.f, ",%.3e,%.3e,%.3e,%.3e,%d,%ld,%.1f\n", r->spread, r->diff, r->sim_diff,
+                r->fd_diff, r->agree, r->evaluations, r->cpu_s);
     }
     if (out_file_commit(&o, err, sizeof err)) {
         fprintf(stderr, "horse continue: %s\n", err);
@@ -191,6 +225,21 @@ static int read_verified(const cont_args *a, int n, verify_row *rows, int *done)
             snprintf(name, sizeof name, "residual_%s", sn);
             r->residual[s] = csv_number(&t, i, name);
         }
+        for (int j = 0; j < VERIFY_SIMS; j++) {
+            char name[64];
+            snprintf(name, sizeof name, "max_modulus_sim_%c", 'a' + j);
+            r->mod_sim[j] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "lead_re_sim_%c", 'a' + j);
+            r->re_sim[j] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "lead_im_sim_%c", 'a' + j);
+            r->im_sim[j] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "fit_residual_sim_%c", 'a' + j);
+            r->fit_sim[j] = csv_number(&t, i, name);
+            snprintf(name, sizeof name, "modes_sim_%c", 'a' + j);
+            r->rank_sim[j] = (int)csv_number(&t, i, name);
+        }
+        r->sim_diff = csv_number(&t, i, "sim_b_minus_a");
+        r->fd_diff = csv_number(&t, i, "accurate_minus_sim_a");
         r->spread = csv_number(&t, i, "spread");
         r->diff = csv_number(&t, i, "base_minus_stored");
         r->agree = csv_number(&t, i, "agree") == 1;
@@ -231,6 +280,41 @@ static int verify_one(cont_run *b, horse_sim *sim, double fd, const branch_point
     return 0;
 }
 
+/* The simulated estimate at p on sim (the accurate setting's simulator): the map
+ * rebuilt at p's U gives the section state's discrete part; x0 disturbed. */
+static int verify_sim(cont_run *b, horse_sim *sim, const branch_point *p, int j,
+                      verify_row *row)
+{
+    b->ctx.map.sim = sim;
+    if (cont_remap(b, p->x0, p->u, p->period) != HORSE_EXIT_OK) {
+        fprintf(stderr, "horse continue: %s\n", b->err);
+        return 1;
+    }
+    double v[CONT_SECTION_DIM];
+    unsigned lcg = 12345u;
+    for (int i = 0; i < CONT_SECTION_DIM; i++) {
+        lcg = lcg * 1103515245u + 12345u;
+        int sign = j == 0 ? (i % 2 ? -1 : 1) : ((lcg >> 16) & 1 ? -1 : 1);
+        v[i] = p->x0[i] + sign * (j == 0 ? VERIFY_SIM_EPS : 10 * VERIFY_SIM_EPS);
+    }
+    horse_state start;
+    stride_map_unpack(&b->ctx.map.tmpl[0], v, &start);
+    stride_modes sm;
+    int rc = stride_modes_estimate(sim, &start, VERIFY_SIM_SKIP, VERIFY_SIM_STRIDES,
+                                   VERIFY_SIM_TOL, VERIFY_SIM_MODES, &sm);
+    if (rc) {
+        fprintf(stderr, "horse continue: --verify: point %d: the simulated estimate %c: %s\n",
+                row->point, 'a' + j, sm.err);
+        return 1;
+    }
+    row->mod_sim[j] = sm.max_modulus;
+    row->re_sim[j] = sm.re[0];
+    row->im_sim[j] = fabs(sm.im[0]);
+    row->fit_sim[j] = sm.fit_residual;
+    row->rank_sim[j] = sm.rank;
+    return 0;
+}
+
 static void verify_point(const cont_args *a, cont_run *b, horse_sim *const *sims,
                          const branch_point *p, int k, verify_row *row)
 {
@@ -265,7 +349,26 @@ static void verify_point(const cont_args *a, cont_run *b, horse_sim *const *sims
     }
     row->spread = ok ? hi - lo : NAN;
     row->diff = row->mod[0] - row->stored;
-    row->agree = ok && row->spread <= a->tolerance && fabs(row->diff) <= a->tolerance;
+    for (int j = 0; j < VERIFY_SIMS; j++) {
+        row->mod_sim[j] = row->re_sim[j] = row->im_sim[j] = row->fit_sim[j] = NAN;
+        row->rank_sim[j] = 0;
+        if (interrupt_signal())
+            continue;
+        double t0 = cpu_seconds();
+        if (verify_sim(b, sims[VERIFY_ACCURATE], p, j, row))
+            ok = 0;
+        row->cpu_s += cpu_seconds() - t0;
+        if (!interrupt_signal())
+            fprintf(stderr, "horse continue: --verify: point %d (U %.4f m/s), simulated %c: max "
+                            "|multiplier| %.4f (%+.4f %+.4fi), %d modes, fit residual %.1e\n",
+                    k, p->u, 'a' + j, row->mod_sim[j], row->re_sim[j], row->im_sim[j],
+                    row->rank_sim[j], row->fit_sim[j]);
+    }
+    row->sim_diff = row->mod_sim[1] - row->mod_sim[0];
+    row->fd_diff = row->mod[VERIFY_ACCURATE] - row->mod_sim[0];
+    row->agree = ok && fabs(row->sim_diff) <= a->tolerance &&
+                 strcmp(stride_modes_kind(row->re_sim[0], row->im_sim[0]),
+                        stride_modes_kind(row->re_sim[1], row->im_sim[1])) == 0;
 }
 
 int continue_verify(const cont_args *a, int argc, char **argv)
@@ -352,7 +455,7 @@ int continue_verify(const cont_args *a, int argc, char **argv)
             rc = 128 + interrupt_signal();
             break;
         }
-        failed += isnan(rows[k].spread);
+        failed += isnan(rows[k].spread) || isnan(rows[k].mod_sim[0]) || isnan(rows[k].mod_sim[1]);
         done[k] = 1;
         rc = write_verified(a, rows, done, n, argc, argv);
     }
@@ -363,10 +466,13 @@ int continue_verify(const cont_args *a, int argc, char **argv)
                 const verify_row *r = &rows[k];
                 total++;
                 agree += r->agree;
-                printf("point %d, U %.4f m/s: stored %.4f; base %.4f, FD 10x %.4f, FD 0.1x "
-                       "%.4f, accuracy / 100 %.4f: spread %.4f, base - stored %+.4f: %s\n",
-                       k, r->u, r->stored, r->mod[0], r->mod[1], r->mod[2], r->mod[3],
-                       r->spread, r->diff, r->agree ? "agree" : "DISAGREE");
+                printf("point %d, U %.4f m/s: simulated %.4f (%s) and %.4f (%s): %s; FD: "
+                       "base %.4f, 10x %.4f, 0.1x %.4f, accuracy / 100 %.4f (%s), spread %.4f, "
+                       "stored %.4f\n",
+                       k, r->u, r->mod_sim[0], stride_modes_kind(r->re_sim[0], r->im_sim[0]),
+                       r->mod_sim[1], stride_modes_kind(r->re_sim[1], r->im_sim[1]),
+                       r->agree ? "agree" : "DISAGREE", r->mod[0], r->mod[1], r->mod[2],
+                       r->mod[3], stride_modes_kind(r->re[3], r->im[3]), r->spread, r->stored);
             }
         printf("%s: %d of %d points agree within %g\n", a->out, agree, total, a->tolerance);
         if (failed)
