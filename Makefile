@@ -143,18 +143,20 @@ continuation: all
 	    --out $(CONTINUATION_BRANCH) $(if $(wildcard $(CONTINUATION_BRANCH)),--resume)
 
 # The branch's multipliers checked (docs/orbit.md, "Are the branch's multipliers
-# numerical?"): the monodromy matrix of each point of CONTINUATION_VERIFY_POINTS (empty:
-# all) again at FD steps 1e-5, 1e-4 and 1e-6 (accuracy 1e-8) and 1e-5 at 1e-10, without
-# Newton, into experiments/continuation/gallop-branch-verified.csv, which make figures
-# draws. 7.5 million derivative evaluations a point (7-15 minutes of one core); resumable
-# (points already there are kept).
+# numerical?"): at each point of CONTINUATION_VERIFY_POINTS (empty: all) the monodromy
+# matrix again at FD steps 1e-5, 1e-4 and 1e-6 (accuracy 1e-8) and 1e-5 at 1e-10,
+# without Newton, and the leading multipliers fitted to 40 simulated strides after two
+# disturbances; into experiments/continuation/gallop-branch-verified.csv, which make
+# figures draws. Each point is a job (about 2 minutes of one core;
+# experiments/scripts/continuation_verify.sh): JOBS at a time, HORSE_JOBS_ON spreads
+# them; resumable (points already done are kept).
 CONTINUATION_VERIFIED ?= experiments/continuation/gallop-branch-verified.csv
-CONTINUATION_VERIFY_POINTS ?= 4,5,11
+CONTINUATION_VERIFY_POINTS ?=
 .PHONY: continuation-verify
 continuation-verify: all
-	$(BUILD)/horse continue $(CONTINUATION_GAITS) --verify $(CONTINUATION_BRANCH) \
-	    $(if $(CONTINUATION_VERIFY_POINTS),--verify-points $(CONTINUATION_VERIFY_POINTS)) \
-	    --out $(CONTINUATION_VERIFIED) $(if $(wildcard $(CONTINUATION_VERIFIED)),--resume)
+	HORSE=$(BUILD)/horse BRANCH=$(CONTINUATION_BRANCH) VERIFIED=$(CONTINUATION_VERIFIED) \
+	    POINTS=$(CONTINUATION_VERIFY_POINTS) \
+	    bash experiments/scripts/continuation_verify.sh $(CONTINUATION_GAITS)
 
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
