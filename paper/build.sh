@@ -106,6 +106,28 @@ mkdir -p "$B"
               printf "\\newcommand{\\BranchUnstable}{%s}\n", un ? un : "none"
               printf "\\newcommand{\\BranchLoss}{%s}\n", loss ? loss : "nowhere: every point is below 1"
               printf "\\newcommand{\\BranchEnd}{%s}\n", why }' "$br"
+    # Its points checked (make continuation-verify): the simulated estimates.
+    vf=${VERIFIED:-experiments/continuation/gallop-branch-verified.csv}
+    [ -f "$vf" ] || { echo "paper: $vf is missing (make continuation-verify writes it)" >&2; exit 1; }
+    awk -F, '/^#/ { next }
+        !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { n++; ag = $(c["agree"]); m = $(c["max_modulus_sim_a"]); v = $(c["mean_speed_m_per_s"])
+          sp = $(c["spread"]); d = $(c["accurate_minus_sim_a"]); if (d < 0) d = -d
+          if (sp > spmax) spmax = sp; if (d > dmax) dmax = d
+          if (!ag) { bad = bad (bad ? ", " : "") sprintf("%.2f", v); next }
+          a++
+          if (a == 1) { lo = m; hi = m }
+          if (m < lo) lo = m; if (m > hi) hi = m
+          if (m >= 1) un = un (un ? ", " : "") sprintf("%.2f", v)
+          else st = st (st ? ", " : "") sprintf("%.2f", v) }
+        END { printf "\\newcommand{\\VerifiedPoints}{%d}\n", n
+              printf "\\newcommand{\\VerifiedAgree}{%d}\n", a
+              printf "\\newcommand{\\VerifiedModLow}{%.3f}\n", lo
+              printf "\\newcommand{\\VerifiedModHigh}{%.3f}\n", hi
+              printf "\\newcommand{\\VerifiedUnstable}{%s}\n", un ? un : "none"
+              printf "\\newcommand{\\VerifiedDisagree}{%s}\n", bad ? bad : "none"
+              printf "\\newcommand{\\VerifiedFDSpread}{%.2f}\n", spmax
+              printf "\\newcommand{\\VerifiedFDOff}{%.2f}\n", dmax }' "$vf"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"

@@ -10,10 +10,7 @@ example="$here/../experiments/gaits/example-5.2.ini"
 work=$(mktemp -d "${TMPDIR:-/tmp}/test_cli.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*" >&2; }
+. "$here/lib.sh"
 
 # run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; keeps stdout/stderr in $work/out, $work/err
 run() {
@@ -29,9 +26,6 @@ run() {
     fi
 }
 
-contains() { # FILE TEXT DESCRIPTION
-    if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $(basename "$1")"; fi
-}
 
 # --- usage errors
 run 2 "no arguments" --
@@ -240,5 +234,4 @@ if bad or not first["cycles"] or not also["cycles"]:
 EOF
 then pass; else fail "check --also-transient changes a window's report"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -13,10 +13,7 @@ gait="$root/experiments/gaits/gallop-5.0.ini"
 work=$(mktemp -d "${TMPDIR:-/tmp}/test_figures_cli.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*" >&2; }
+. "$here/lib.sh"
 
 # run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; stdout/stderr in $work/out, $work/err
 run() {
@@ -32,9 +29,6 @@ run() {
     fi
 }
 
-contains() { # FILE TEXT DESCRIPTION
-    if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $(basename "$1")"; fi
-}
 
 exists() { # FILE DESCRIPTION
     if [ -s "$1" ]; then pass; else fail "$2: $1 missing or empty"; fi
@@ -244,5 +238,4 @@ contains "$work/err" "gallop-9.9.ini" "figures.sh names the missing gait"
 HORSE="$work/no-horse" bash "$root/experiments/scripts/figures.sh" >"$work/out" 2>"$work/err"
 [ $? -ne 0 ] && pass || fail "figures.sh without a binary exited 0"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -19,15 +19,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/test_outputs.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*" >&2; }
-check() { # DESCRIPTION COMMAND...: passes when the command succeeds
-    local what=$1
-    shift
-    if "$@"; then pass; else fail "$what"; fi
-}
+. "$here/lib.sh"
 
 # run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; stdout/stderr in out, err
 run() {
@@ -41,9 +33,6 @@ run() {
         fail "$what: exit $got, expected $want (horse $*)"
         sed 's/^/    stderr: /' err >&2
     fi
-}
-contains() { # FILE TEXT DESCRIPTION
-    if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $1"; fi
 }
 no_temp_files() { # DIR DESCRIPTION
     if ls "$1" | grep -q '\.tmp\.'; then fail "$2: temporary file left in $1"; else pass; fi
@@ -184,5 +173,4 @@ if command -v iconv >/dev/null; then
     contains err "utf16.ini:1: the file is UTF-16" "UTF-16 is named, with file and line"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -10,10 +10,7 @@ horse=$1
 src=$2
 gaits=$3
 results=$src/tests/reference/results.csv
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -65,5 +62,4 @@ else
     # A gait the directory does not have.
     expect 2 "cannot open" "$horse" regress "$results" --gait-dir "$tmp"
 fi
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -14,10 +14,7 @@ horse=$(cd "$(dirname "$horse")" && pwd)/$(basename "$horse")
 work=$(mktemp -d "${TMPDIR:-/tmp}/test_search.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*" >&2; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # A tiny search: 4 candidates, 1.5 s each.
 tiny=(--speed 5.2 --out gait.ini --population 4 --eval-time 1.5 --seed 7)
@@ -37,9 +34,6 @@ search() {
     fi
 }
 
-contains() { # FILE TEXT DESCRIPTION
-    if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $1"; fi
-}
 
 # same DIR_A DIR_B DESCRIPTION: same gait (less the command line) and checkpoint.
 same() {
@@ -220,5 +214,4 @@ if ls "$work/bad"/gait.ini* >/dev/null 2>&1; then fail "bad input wrote output";
 search "$work/bad" 0 "--help" --help
 contains "$work/bad/out" "usage: horse search" "--help prints usage"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report
