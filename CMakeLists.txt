@@ -215,7 +215,8 @@ add_library(horse_cli STATIC
     experiments/cli/touchdown.c
     experiments/cli/orbit.c
     experiments/cli/continuation.c
-    experiments/cli/continuation_verify.c)
+    experiments/cli/continuation_verify.c
+    experiments/cli/gait.c)
 target_include_directories(horse_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli)
 target_link_libraries(horse_cli PUBLIC horse_analysis)
 horse_warnings(horse_cli)
@@ -227,6 +228,15 @@ horse_warnings(horse)
 
 # ------------------------------------------------------------------ tests
 enable_testing()
+
+# The example a newcomer starts from (examples/one_gallop.c), run as a quick test.
+add_executable(one_gallop examples/one_gallop.c)
+target_link_libraries(one_gallop PRIVATE horse_analysis)
+horse_warnings(one_gallop)
+add_test(NAME example_one_gallop
+    COMMAND one_gallop ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gaits/soft-neck/gallop-6.8.ini)
+set_tests_properties(example_one_gallop PROPERTIES LABELS "example;quick" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "gallop-6.8.ini: 6\\.[0-9]+ m/s over 5 s")
 
 function(horse_c_test name source labels timeout)
     add_executable(${name} ${source})

@@ -108,7 +108,10 @@ mkdir -p "$B"
               printf "\\newcommand{\\BranchEnd}{%s}\n", why }' "$br"
     # Its points checked (make continuation-verify): the simulated estimates.
     vf=${VERIFIED:-experiments/continuation/gallop-branch-verified.csv}
-    [ -f "$vf" ] || { echo "paper: $vf is missing (make continuation-verify writes it)" >&2; exit 1; }
+    if [ ! -f "$vf" ]; then
+        echo "paper: note: $vf is missing (make continuation-verify writes it): the report says the branch is not checked" >&2
+        vf=/dev/null
+    fi
     awk -F, '/^#/ { next }
         !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
         { n++; ag = $(c["agree"]); m = $(c["max_modulus_sim_a"]); v = $(c["mean_speed_m_per_s"])

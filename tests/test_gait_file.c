@@ -11,23 +11,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "check.h"
 #include "gait_file.h"
 
-static int n_pass, n_fail;
-
-#define CHECK(cond, ...)                                                        \
-    do {                                                                        \
-        if (cond) {                                                             \
-            n_pass++;                                                           \
-        } else {                                                                \
-            n_fail++;                                                           \
-            fprintf(stderr, "%s:%d: FAILED: %s: ", __FILE__, __LINE__, #cond);  \
-            fprintf(stderr, __VA_ARGS__);                                       \
-            fputc('\n', stderr);                                                \
-        }                                                                       \
-    } while (0)
-
-static char dir[] = "/tmp/test_gait_file.XXXXXX";
+static char dir[200];         /* TMPDIR/test_gait_file.XXXXXX, made by main */
 
 static const char *tmp_path(const char *name)
 {
@@ -557,6 +544,10 @@ static void test_state_section(void)
 
 int main(void)
 {
+    const char *tmp = getenv("TMPDIR");
+    if (!tmp || !*tmp || strlen(tmp) > sizeof dir - 30)
+        tmp = "/tmp";
+    snprintf(dir, sizeof dir, "%s/test_gait_file.XXXXXX", tmp);
     if (!mkdtemp(dir)) {
         perror("mkdtemp");
         return 1;
@@ -570,6 +561,5 @@ int main(void)
     test_example();
     test_config_check();
     cleanup();
-    printf("%d passed, %d failed\n", n_pass, n_fail);
-    return n_fail ? 1 : 0;
+    return check_summary();
 }

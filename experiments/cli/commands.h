@@ -48,6 +48,9 @@ void usage_check(FILE *f);
 int cmd_continue(int argc, char **argv);
 void usage_continue(FILE *f);
 
+int cmd_gait(int argc, char **argv);
+void usage_gait(FILE *f);
+
 /* The figure and table experiments (make figures). */
 int cmd_phases(int argc, char **argv);
 void usage_phases(FILE *f);
