@@ -12,44 +12,6 @@
 #include "gait_file.h"
 #include "out_file.h"
 
-int cli_option_value(int argc, char **argv, int *i, const char *name, const char **value,
-                     int *missing)
-{
-    size_t n = strlen(name);
-    const char *a = argv[*i];
-    if (strncmp(a, name, n) != 0)
-        return 0;
-    if (a[n] == '=') {
-        *value = a + n + 1;
-        return 1;
-    }
-    if (a[n] != '\0')
-        return 0;
-    if (*i + 1 >= argc) {
-        *missing = 1;
-        return 1;
-    }
-    *value = argv[++*i];
-    return 1;
-}
-
-int cli_set_option(int argc, char **argv, int *i, const char **sets, int *n_sets,
-                   const char **problem)
-{
-    const char *v = NULL;
-    int missing = 0;
-    *problem = NULL;
-    if (!cli_option_value(argc, argv, i, "--set", &v, &missing))
-        return 0;
-    if (missing)
-        *problem = "--set needs section.key=value";
-    else if (*n_sets == CLI_MAX_SETS)
-        *problem = "more than 256 --set options";
-    else
-        sets[(*n_sets)++] = v;
-    return 1;
-}
-
 int cli_number(const char *s, double min, double max, double *out)
 {
     char *end;
@@ -58,26 +20,6 @@ int cli_number(const char *s, double min, double max, double *out)
     if (end == s || *end != '\0' || !isfinite(v) || v < min || v > max)
         return 0;
     *out = v;
-    return 1;
-}
-
-int cli_positive(const char *s, double max, double *out)
-{
-    double v;
-    if (!cli_number(s, 0, max, &v) || v <= 0)
-        return 0;
-    *out = v;
-    return 1;
-}
-
-int cli_integer(const char *s, int min, int max, int *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || errno || v < min || v > max)
-        return 0;
-    *out = (int)v;
     return 1;
 }
 

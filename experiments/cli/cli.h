@@ -10,26 +10,8 @@
 
 #define CLI_MAX_SETS 256
 
-/* "--name VALUE" or "--name=VALUE": returns 1 and sets *value if argv[*i] is
- * the option (advancing *i past a separate value); sets *missing if the
- * value is absent. Returns 0 if argv[*i] is another option. */
-int cli_option_value(int argc, char **argv, int *i, const char *name, const char **value,
-                     int *missing);
-
-/* "--set S.K=V" or "--set=S.K=V": returns 1 if argv[*i] is the option, which
- * then goes to sets[*n_sets] (at most CLI_MAX_SETS) unless *problem names what
- * is wrong with it; returns 0 (and *problem NULL) if argv[*i] is another one. */
-int cli_set_option(int argc, char **argv, int *i, const char **sets, int *n_sets,
-                   const char **problem);
-
 /* A whole finite number in [min, max]: 1 and *out set, else 0. */
 int cli_number(const char *s, double min, double max, double *out);
-
-/* A whole finite number in (0, max]. */
-int cli_positive(const char *s, double max, double *out);
-
-/* A whole integer in [min, max]. */
-int cli_integer(const char *s, int min, int max, int *out);
 
 /* Read the gait file, set the output interval (> 0: seconds between
  * samples; <= 0: keep the file's), apply the --set overrides in order and
