@@ -399,6 +399,14 @@ add_test(NAME test_continuation_verify
             ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(test_continuation_verify PROPERTIES LABELS "cli;orbit;quick" TIMEOUT 120)
 
+# horse gait: gaits at three speeds between the paper-valued table's (one between 6.4 and
+# 6.8 m/s) from its verified branch pass horse check after 5 s and 40 s; a speed where the
+# branch is verified unstable (6.3 m/s) is refused (docs/orbit.md, "A gait at any speed").
+add_test(NAME test_gait_cmd
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gait_cmd.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR} 6.3 5.45 5.9 6.7)
+set_tests_properties(test_gait_cmd PROPERTIES LABELS "cli;orbit" TIMEOUT 600)
+
 # The lab (paper/lab/): the answer checker on good, wrong and malformed answers
 # (seconds), and the worked solutions run afresh through it against the committed key
 # (1-3 minutes on a shared 2-core machine), so the key cannot drift from the gaits.

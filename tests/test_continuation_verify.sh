@@ -76,7 +76,8 @@ if [ -f "$verified" ]; then
             ag = (ad <= tol && kind($c["lead_re_sim_a"], $c["lead_im_sim_a"]) == kind($c["lead_re_sim_b"], $c["lead_im_sim_b"]))
             e = (hi - lo) - $c["spread"]; if (e < 0) e = -e    # spread has 4 digits
             f = d - $c["sim_b_minus_a"]; if (f < 0) f = -f
-            if (e > 1e-3 * (hi - lo) + 1e-9 || f > 1e-3 * ad + 1e-9 || ag != $c["agree"])
+            # the moduli have 8 digits: their difference is known to 1e-7
+            if (e > 1e-3 * (hi - lo) + 1e-9 || f > 1e-3 * ad + 1e-7 || ag != $c["agree"])
                 print "point " $c["point"]
         }' "$verified")
     [ -z "$bad" ]

@@ -48,7 +48,8 @@ rm -f "$jobs_list"
 
 # Gather: the first point file's header (its settings line must be every file's),
 # the points done, the rows in point order.
-files=$(ls "$dir"/point-*.csv 2>/dev/null | sort -t- -k2 -n)
+files=$(for f in "$dir"/point-*.csv; do [ -f "$f" ] && printf '%s\t%s\n' "${f##*point-}" "$f"; done |
+        sort -n | cut -f2)
 [ -n "$files" ] || die "no point is verified yet"
 first=$(head -n1 <<<"$files")
 settings=$(grep '^# settings:' "$first")
