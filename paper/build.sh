@@ -115,9 +115,16 @@ mkdir -p "$B"
     awk -F, '/^#/ { next }
         !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
         { n++; ag = $(c["agree"]); m = $(c["max_modulus_sim_a"]); v = $(c["mean_speed_m_per_s"])
+          if (!ag) { bad = bad (bad ? ", " : "") sprintf("%.2f", v); pv = ""; next }
+          # The FD estimates against the verified value.
           sp = $(c["spread"]); d = $(c["accurate_minus_sim_a"]); if (d < 0) d = -d
           if (sp > spmax) spmax = sp; if (d > dmax) dmax = d
-          if (!ag) { bad = bad (bad ? ", " : "") sprintf("%.2f", v); next }
+          # Crossings of 1 between consecutive verified points, at the interpolated speed.
+          if (pv != "" && (pm < 1) != (m < 1)) {
+              x = pv + (1 - pm) / (m - pm) * (v - pv)
+              cross = cross (cross ? "; " : "") sprintf("%s at %.2f\\,m/s", m >= 1 ? "lost" : "regained", x)
+          }
+          pv = v; pm = m
           a++
           if (a == 1) { lo = m; hi = m }
           if (m < lo) lo = m; if (m > hi) hi = m
@@ -130,7 +137,8 @@ mkdir -p "$B"
               printf "\\newcommand{\\VerifiedUnstable}{%s}\n", un ? un : "none"
               printf "\\newcommand{\\VerifiedDisagree}{%s}\n", bad ? bad : "none"
               printf "\\newcommand{\\VerifiedFDSpread}{%.2f}\n", spmax
-              printf "\\newcommand{\\VerifiedFDOff}{%.2f}\n", dmax }' "$vf"
+              printf "\\newcommand{\\VerifiedFDOff}{%.2f}\n", dmax
+              printf "\\newcommand{\\VerifiedCrossings}{%s}\n", cross ? cross : "none" }' "$vf"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"
