@@ -35,8 +35,15 @@ run 2 "a table with no gaits" --speed 5.5 --table "$work" --out "$work/g.ini"
 contains "$work/err" "no two gait files" "the empty table is named"
 run 2 "a speed outside the stable ranges" --speed "$unstable" --out "$work/g.ini"
 contains "$work/err" "verified stable only for U in" "the stable ranges are named"
+run 2 "a speed off the branch, even with --unverified" --speed 9.5 --unverified --out "$work/g.ini"
+contains "$work/err" "covers U" "the branch's range is named"
 run 2 "the branch as --out" --speed 5.5 --out experiments/continuation/gallop-branch.csv
 check "bad input wrote no gait" test ! -e "$work/g.ini"
+
+run 0 "--unverified writes a gait where the branch is not verified stable" --speed "$unstable" \
+    --unverified --out "$work/g-unverified.ini"
+contains "$work/g-unverified.ini" "NOT both verified stable" "the file says it is not verified"
+rm -f "$work/g-unverified.ini"
 
 for u in "$@"; do
     run 0 "a gait at $u m/s" --speed "$u" --out "$work/g-$u.ini"

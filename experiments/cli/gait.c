@@ -27,7 +27,7 @@
 typedef struct gait_args {
     const char *out, *table, *branch, *verified;
     double speed;
-    int help;
+    int unverified, help;
 } gait_args;
 
 #define ARG(field) offsetof(gait_args, field)
@@ -46,13 +46,17 @@ static const opt gait_opts[] = {
       "its branch (default " DEFAULT_BRANCH ")" },
     { "--verified", OPT_STRING, ARG(verified), 0, 0, 0, "V.csv", "a file name", NULL,
       "its checked multipliers (default\n" DEFAULT_VERIFIED ")" },
+    { "--unverified", OPT_FLAG, ARG(unverified), 0, 0, 0, NULL, NULL, NULL,
+      "between any two branch points, stable or not (for a study\n"
+      "of the cycle there, e.g. horse orbit --follow; the file\n"
+      "says so)" },
     { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
 };
 
 static const opt_command gait_command = {
     "gait",
     "usage: horse gait --speed U --out G.ini [--table DIR] [--branch B.csv]\n"
-    "                  [--verified V.csv]\n"
+    "                  [--verified V.csv] [--unverified]\n"
     "\n"
     "A gait at speed U from a family of gaits and its period-1 branch\n"
     "(docs/orbit.md). The family is the table's gait files; between two of them\n"
@@ -204,14 +208,21 @@ int cmd_gait(int argc, char **argv)
         return rc;
     int k = -1;
     for (int j = 0; j + 1 < n; j++)
-        if (pts[j].u <= a.speed && a.speed <= pts[j + 1].u && stable[j] && stable[j + 1])
+        if (pts[j].u <= a.speed && a.speed <= pts[j + 1].u &&
+            (a.unverified || (stable[j] && stable[j + 1])))
             k = j;
+    if (k < 0 && a.unverified) {
+        fprintf(stderr, "horse gait: --speed %g m/s: the branch %s covers U %.4f-%.4f m/s only\n",
+                a.speed, a.branch, pts[0].u, pts[n - 1].u);
+        return HORSE_EXIT_BAD_INPUT;
+    }
     if (k < 0) {
         fprintf(stderr, "horse gait: --speed %g m/s: the family of %s is verified stable "
                         "only for U in", a.speed, a.table);
         print_ranges(pts, n, stable);
         return HORSE_EXIT_BAD_INPUT;
     }
+    int checked = stable[k] && stable[k + 1];
 
     /* The section state and period at U, between points k and k + 1. */
     double w = (a.speed - pts[k].u) / (pts[k + 1].u - pts[k].u);
@@ -255,9 +266,11 @@ int cmd_gait(int argc, char **argv)
     snprintf(comment, sizeof comment,
              "A gait at U = %g m/s, written by horse gait from the family of %s (%d gaits;\n"
              "the six unknowns linear in U) and its branch %s: [state] is the section\n"
-             "state interpolated between points %d (U %.4f, verified max |multiplier| %s)\n"
-             "and %d (U %.4f), at t = 0. Stable by %s.",
-             a.speed, a.table, fam.n, a.branch, k, pts[k].u, "below 1", k + 1, pts[k + 1].u,
+             "state interpolated between points %d (U %.4f) and %d (U %.4f), at t = 0.\n"
+             "%s %s.",
+             a.speed, a.table, fam.n, a.branch, k, pts[k].u, k + 1, pts[k + 1].u,
+             checked ? "Both points are verified stable by" : "NOT both verified stable (written "
+                                                             "with --unverified) by",
              a.verified);
     rc = gait_file_write(a.out, &out, comment, err, sizeof err) == GAIT_OK ? HORSE_EXIT_OK
                                                                           : HORSE_EXIT_FAILURE;
