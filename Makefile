@@ -158,6 +158,17 @@ continuation-verify: all
 	    POINTS=$(CONTINUATION_VERIFY_POINTS) \
 	    bash experiments/scripts/continuation_verify.sh $(CONTINUATION_GAITS)
 
+# Where the verified branch crosses |multiplier| = 1, to 0.02 m/s: the multiplier fitted to
+# simulated strides of the family's cycle at each U of a grid around the crossings that
+# continuation-verify brackets (experiments/scripts/crossing_scan.sh; about 25 s of one
+# core a speed; resumable), into experiments/continuation/gallop-crossings.csv.
+CONTINUATION_CROSSINGS_U ?= 6.18 6.20 6.22 6.24 6.26 6.28 6.30 6.42 6.44 6.46 6.48 6.50 6.52 \
+                            6.72 6.74 6.76 6.78 6.80 6.82
+.PHONY: continuation-crossings
+continuation-crossings: all
+	HORSE=$(BUILD)/horse OUT=experiments/continuation/gallop-crossings.csv \
+	    bash experiments/scripts/crossing_scan.sh $(CONTINUATION_CROSSINGS_U)
+
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
 paper-deps:

@@ -139,6 +139,15 @@ mkdir -p "$B"
               printf "\\newcommand{\\VerifiedFDSpread}{%.2f}\n", spmax
               printf "\\newcommand{\\VerifiedFDOff}{%.2f}\n", dmax
               printf "\\newcommand{\\VerifiedCrossings}{%s}\n", cross ? cross : "none" }' "$vf"
+    # The crossings on the 0.02 m/s grid (make continuation-crossings), in U.
+    cf=${CROSSINGS:-experiments/continuation/gallop-crossings.csv}
+    [ -f "$cf" ] || cf=/dev/null
+    awk -F, '/^#/ { next } !h { h = 1; next }
+        { u = $1; m = $2
+          if (n++ && (pm < 1) != (m < 1))
+              x = x (x ? ", " : "") sprintf("%.3f", pu + (1 - pm) / (m - pm) * (u - pu))
+          pu = u; pm = m }
+        END { printf "\\newcommand{\\GridCrossings}{%s}\n", x ? x : "not computed" }' "$cf"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"
