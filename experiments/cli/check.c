@@ -20,7 +20,6 @@
 
 #define CHECK_OUTPUT_INTERVAL 0.002     /* s, sample spacing of the run */
 #define CHECK_ALPHA 0.05
-#define CYCLE_TIME 0.447                /* s, the paper's stride period (section 3.1) */
 
 typedef struct check_args {
     const char *gait;
@@ -134,11 +133,6 @@ void usage_check(FILE *f)
     opt_usage(&check_command, f);
 }
 
-/* s: room for N cycles of three times the paper's period after the transient. */
-static double default_time(double transient, int cycles)
-{
-    return transient + 3.0 * cycles * CYCLE_TIME + 5.0;
-}
 
 static int parse_args(int argc, char **argv, check_args *a)
 {
@@ -157,9 +151,9 @@ static int parse_args(int argc, char **argv, check_args *a)
     if (!a->also_cycles)
         a->also_cycles = a->cycles;
     if (a->t_end == 0) {
-        a->t_end = default_time(a->transient, a->cycles);
+        a->t_end = stability_run_length(a->transient, a->cycles);
         if (a->also_transient >= 0)
-            a->t_end = fmax(a->t_end, default_time(a->also_transient, a->also_cycles));
+            a->t_end = fmax(a->t_end, stability_run_length(a->also_transient, a->also_cycles));
     }
     return HORSE_EXIT_OK;
 }

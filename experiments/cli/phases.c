@@ -16,6 +16,7 @@
 #include "out_file.h"
 #include "reference.h"
 #include "run_record.h"
+#include "stability.h"
 
 #define PCT_MIN (-25)
 #define PCT_MAX 125
@@ -132,7 +133,7 @@ static int parse_args(int argc, char **argv, phases_args *a)
     if (a->min_cycles > a->cycles)
         return opt_bad_usage(&phases_command, "%s", "--min-cycles is larger than --cycles");
     if (a->t_end == 0)
-        a->t_end = a->transient + 3.0 * a->cycles * REF_CYCLE_TIME + 5.0;
+        a->t_end = stability_run_length(a->transient, a->cycles);
     return HORSE_EXIT_OK;
 }
 

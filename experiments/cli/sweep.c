@@ -129,7 +129,7 @@ static int parse_args(int argc, char **argv, sweep_args *a)
     if (!a->out)
         return opt_bad_usage(&sweep_command, "%s", "--out FILE.csv is required");
     if (a->t_end == 0)
-        a->t_end = a->transient + 3.0 * a->cycles * REF_CYCLE_TIME + 5.0;
+        a->t_end = stability_run_length(a->transient, a->cycles);
     return HORSE_EXIT_OK;
 }
 

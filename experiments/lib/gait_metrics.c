@@ -1,6 +1,7 @@
 /* The gait metrics of one run (experiments/lib/gait_metrics.h). */
 #define _POSIX_C_SOURCE 200809L
 
+#include "stability.h"
 #include "gait_metrics.h"
 
 #include <math.h>
@@ -11,7 +12,6 @@
 
 #include "status.h"
 #include "interrupt.h"
-#include "reference.h"
 #include "strides.h"
 
 #ifndef HORSE_SIMBODY_NAME
@@ -114,7 +114,7 @@ int gait_metrics_run(const horse_config *cfg_in, double transient, int cycles,
     stride_log_init(log, mass.total_mass * cfg.body.gravity);
 
     metrics_ctx x = { log, transient, cycles, -1, m, 0.0, 0.0 };
-    double t_end = transient + 3.0 * cycles * REF_CYCLE_TIME + 5.0;
+    double t_end = stability_run_length(transient, cycles);
     for (int p = 0; p < n_probes; p++)
         t_end = fmax(t_end, probes[p]);
     double t0 = now();

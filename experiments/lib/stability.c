@@ -16,6 +16,8 @@
 
 #include "stability.h"
 
+#include "reference.h"
+
 int stability_trend(const double *y, int n, trend *out)
 {
     memset(out, 0, sizeof *out);
@@ -82,4 +84,9 @@ int stability_assess(const stride_log *log, int first, int n, double alpha, stab
     out->stable = out->apex.p_value >= alpha && out->pitch.p_value >= alpha &&
                   out->speed.p_value >= alpha;
     return 0;
+}
+
+double stability_run_length(double transient, int cycles)
+{
+    return transient + 3.0 * cycles * REF_CYCLE_TIME + 5.0;
 }

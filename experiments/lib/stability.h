@@ -35,6 +35,12 @@ typedef struct stability_report {
  * log holds fewer strides. */
 int stability_assess(const stride_log *log, int first, int n, double alpha, stability_report *out);
 
+/* The run a test of `cycles` strides after `transient` s needs by default (s): three
+ * times the cycles at the paper's 0.447 s stride, and 5 s more, so that a slow or
+ * unclean start still leaves the cycles. horse check, phases, sweep and the gait
+ * metrics all use it. */
+double stability_run_length(double transient, int cycles);
+
 #ifdef __cplusplus
 }
 #endif
