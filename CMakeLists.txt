@@ -251,6 +251,9 @@ horse_c_test(test_controller tests/test_controller.c "unit;control;quick" 60 hor
 horse_c_test(test_gait_file tests/test_gait_file.c "unit;experiments;quick" 60 horse_analysis)
 horse_c_test(test_stability tests/test_stability.c "unit;experiments;quick" 60 horse_analysis)
 horse_c_test(test_touchdown tests/test_touchdown.c "unit;experiments;quick" 60 horse_analysis)
+# The mode fit of the simulated multipliers (experiments/lib/stride_modes.h) on
+# sequences whose linear map is known.
+horse_c_test(test_stride_modes tests/test_stride_modes.c "unit;orbit;quick" 60 horse_analysis)
 # The engine-neutral plant (model/plant.h) on hand-made states: no engine runs.
 horse_c_test(test_plant tests/test_plant.c "unit;model;quick" 60 horse_model)
 set_tests_properties(test_gait_file PROPERTIES
