@@ -95,3 +95,18 @@ void cli_json_number(FILE *f, double v)
     else
         fputs("null", f);
 }
+
+int cli_load_family(const char *cmd, const char *const *paths, int n, family *f)
+{
+    static horse_config loaded[FAMILY_MAX];
+    for (int i = 0; i < n; i++) {
+        int rc = cli_load_config(cmd, paths[i], NULL, 0, 0, &loaded[i]);
+        if (rc)
+            return rc;
+    }
+    char err[1024];
+    int rc = family_make(f, loaded, paths, n, err, sizeof err);
+    if (rc)
+        fprintf(stderr, "horse %s: %s\n", cmd, err);
+    return rc;
+}

@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include "family.h"
 #include "horse.h"
 
 #define CLI_MAX_SETS 256
@@ -19,6 +20,11 @@ int cli_number(const char *s, double min, double max, double *out);
  * returns HORSE_EXIT_BAD_INPUT; 0 on success. */
 int cli_load_config(const char *cmd, const char *gait, const char *const *sets, int n_sets,
                     double output_interval, horse_config *cfg);
+
+/* The gait files paths[0..n-1] (2 <= n <= FAMILY_MAX) as one family (family.h):
+ * loaded, sorted by speed and checked; messages printed as "horse CMD: ...". An
+ * exit status. The paths must outlive f. */
+int cli_load_family(const char *cmd, const char *const *paths, int n, family *f);
 
 /* Before the work starts: remember the inputs named on the command line and
  * check that the output DIR/NAME (dir may be NULL; name may be NULL: nothing

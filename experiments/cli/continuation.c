@@ -133,10 +133,11 @@ static int parse_args(int argc, char **argv, cont_args *a)
     a->from = a->to = NAN;      /* not given */
     a->step = 0.1;
     a->points = 60;
-    a->segments = 8;
-    a->max_iter = 12;
-    a->accuracy = 1e-8;
-    a->transient = 20.0;
+    cont_settings d = cont_default_settings();
+    a->segments = d.segments;
+    a->max_iter = d.max_iter;
+    a->accuracy = d.accuracy;
+    a->transient = d.transient;
     a->tolerance = 0.02;
     int rc = opt_parse(&continue_command, a, argc, argv, &a->n_gaits);
     if (rc)
@@ -158,17 +159,7 @@ static int parse_args(int argc, char **argv, cont_args *a)
 
 int continue_load_family(const cont_args *a, family *f)
 {
-    static horse_config loaded[FAMILY_MAX];
-    for (int i = 0; i < a->n_gaits; i++) {
-        int rc = cli_load_config("continue", a->gaits[i], NULL, 0, 0, &loaded[i]);
-        if (rc)
-            return rc;
-    }
-    char err[1024];
-    int rc = family_make(f, loaded, a->gaits, a->n_gaits, err, sizeof err);
-    if (rc)
-        fprintf(stderr, "horse continue: %s\n", err);
-    return rc;
+    return cli_load_family("continue", a->gaits, a->n_gaits, f);
 }
 
 cont_settings continue_settings(const cont_args *a)

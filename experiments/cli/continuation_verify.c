@@ -280,16 +280,12 @@ static int verify_one(cont_run *b, horse_sim *sim, double fd, const branch_point
     return 0;
 }
 
-/* The simulated estimate at p on sim (the accurate setting's simulator): the map
- * rebuilt at p's U gives the section state's discrete part; x0 disturbed. */
+/* Simulated estimate j at p on sim (the accurate setting's simulator, on which b's
+ * map was rebuilt at p's U: it gives the section state's discrete part); x0
+ * disturbed. */
 static int verify_sim(cont_run *b, horse_sim *sim, const branch_point *p, int j,
                       verify_row *row)
 {
-    b->ctx.map.sim = sim;
-    if (cont_remap(b, p->x0, p->u, p->period) != HORSE_EXIT_OK) {
-        fprintf(stderr, "horse continue: %s\n", b->err);
-        return 1;
-    }
     double v[CONT_SECTION_DIM];
     unsigned lcg = 12345u;
     for (int i = 0; i < CONT_SECTION_DIM; i++) {
@@ -349,13 +345,23 @@ static void verify_point(const cont_args *a, cont_run *b, horse_sim *const *sims
     }
     row->spread = ok ? hi - lo : NAN;
     row->diff = row->mod[0] - row->stored;
+    /* One rebuilt map serves both simulated estimates. */
+    horse_sim *sim = sims[VERIFY_ACCURATE];
+    b->ctx.map.sim = sim;
+    double t_map = cpu_seconds();
+    int mapped = interrupt_signal() || cont_remap(b, p->x0, p->u, p->period) == HORSE_EXIT_OK;
+    row->cpu_s += cpu_seconds() - t_map;
+    if (!mapped) {
+        fprintf(stderr, "horse continue: %s\n", b->err);
+        ok = 0;
+    }
     for (int j = 0; j < VERIFY_SIMS; j++) {
         row->mod_sim[j] = row->re_sim[j] = row->im_sim[j] = row->fit_sim[j] = NAN;
         row->rank_sim[j] = 0;
-        if (interrupt_signal())
+        if (interrupt_signal() || !mapped)
             continue;
         double t0 = cpu_seconds();
-        if (verify_sim(b, sims[VERIFY_ACCURATE], p, j, row))
+        if (verify_sim(b, sim, p, j, row))
             ok = 0;
         row->cpu_s += cpu_seconds() - t0;
         if (!interrupt_signal())

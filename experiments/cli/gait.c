@@ -132,9 +132,8 @@ static void print_ranges(const branch_point *pts, int n, const int *stable)
 
 static int load_table(const char *dir, family *fam)
 {
-    static horse_config cfg[FAMILY_MAX];
     static char paths[FAMILY_MAX][4096];
-    const char *names[FAMILY_MAX];
+    static const char *names[FAMILY_MAX];     /* the family keeps them */
     char pattern[4200];
     snprintf(pattern, sizeof pattern, "%s/gallop-*.ini", dir);
     glob_t g;
@@ -150,16 +149,7 @@ static int load_table(const char *dir, family *fam)
         names[i] = paths[i];
     }
     globfree(&g);
-    for (int i = 0; i < n; i++) {
-        int rc = cli_load_config("gait", names[i], NULL, 0, 0, &cfg[i]);
-        if (rc)
-            return rc;
-    }
-    char err[1024];
-    int rc = family_make(fam, cfg, names, n, err, sizeof err);
-    if (rc)
-        fprintf(stderr, "horse gait: %s\n", err);
-    return rc;
+    return cli_load_family("gait", names, n, fam);
 }
 
 int cmd_gait(int argc, char **argv)
@@ -234,7 +224,7 @@ int cmd_gait(int argc, char **argv)
     /* The branch's section and templates (point 0's member's reference pass), then one
      * pass at U from x0: the discrete state on the section. */
     static cont_run b;
-    cont_settings set = {8, 1e-8, 20.0, 12, NULL};
+    cont_settings set = cont_default_settings();     /* the committed branch's */
     if ((rc = cont_open(&b, &fam, &set)) != HORSE_EXIT_OK) {
         fprintf(stderr, "horse gait: %s\n", b.err);
         return rc;
@@ -249,15 +239,13 @@ int cmd_gait(int argc, char **argv)
         return rc;
     }
     horse_state s;
-    stride_map_unpack(&b.ctx.map.tmpl[0], x0, &s);
-    stride_map_normalize(&s, 0.0);
-    for (int l = 0; l < LIMB_COUNT; l++)
-        if (s.ctrl.phase[l] == PHASE_STANCE && b.ctx.map.tmpl[0].ctrl.t_off[l] >= 0.0) {
-            fprintf(stderr, "horse gait: the %s foot is in its lift-off debounce on the section: "
-                            "no start can be written\n", control_limb_name(l));
-            cont_close(&b);
-            return HORSE_EXIT_FAILURE;
-        }
+    int l = stride_map_start_state(&b.ctx.map, x0, &s);
+    if (l >= 0) {
+        fprintf(stderr, "horse gait: the %s foot is in its lift-off debounce on the section: "
+                        "no start can be written\n", control_limb_name(l));
+        cont_close(&b);
+        return HORSE_EXIT_FAILURE;
+    }
     horse_config out = fam.cfg[0];
     out.gait = family_at(&fam, a.speed);
     out.state_given = 1;

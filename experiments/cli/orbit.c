@@ -405,16 +405,13 @@ static int write_start(const orbit_args *a, const horse_config *cfg, const strid
 {
     horse_config out = *cfg;
     horse_state s;
-    stride_map_unpack(&c->tmpl[0], x0, &s);
-    stride_map_normalize(&s, 0.0);
-    for (int l = 0; l < LIMB_COUNT; l++)
-        if (s.ctrl.phase[l] == PHASE_STANCE && c->tmpl[0].ctrl.t_off[l] >= 0.0) {
-            /* At t = 0 its t_off would be negative, which means "in the ground". */
-            fprintf(stderr, "horse orbit: %s: cannot write a start: the %s foot is in its "
-                            "lift-off debounce on the section\n", a->write_start,
-                    control_limb_name(l));
-            return HORSE_EXIT_FAILURE;
-        }
+    int l = stride_map_start_state(c, x0, &s);
+    if (l >= 0) {
+        fprintf(stderr, "horse orbit: %s: cannot write a start: the %s foot is in its "
+                        "lift-off debounce on the section\n", a->write_start,
+                control_limb_name(l));
+        return HORSE_EXIT_FAILURE;
+    }
     out.state_given = 1;
     out.state = s;
     char comment[2048];

@@ -386,7 +386,7 @@ int cmd_touchdown(int argc, char **argv)
     }
     /* The outputs, before the runs: not an input, their folder there. */
     if (cli_check_output("touchdown", a.gaits, a.n_gaits, NULL, a.csv) ||
-        cli_check_output("touchdown", a.gaits, a.n_gaits, NULL, a.tex))
+        cli_check_output("touchdown", NULL, 0, NULL, a.tex))
         return HORSE_EXIT_BAD_INPUT;
     interrupt_install();
     gait_result *rows = calloc((size_t)a.n_gaits, sizeof *rows);

@@ -210,6 +210,12 @@ int cont_follow(cont_run *b, branch_point *pts, int *n, int max_points, double t
     return ANALYSIS_OK;
 }
 
+cont_settings cont_default_settings(void)
+{
+    cont_settings s = {8, 1e-8, 20.0, 12, NULL};
+    return s;
+}
+
 int cont_open(cont_run *b, const family *fam, const cont_settings *s)
 {
     memset(b, 0, sizeof *b);

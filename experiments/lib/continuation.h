@@ -35,6 +35,11 @@ typedef struct cont_settings {
     FILE *newton_log;            /* Newton's progress lines, or NULL */
 } cont_settings;
 
+/* The settings horse continue has by default, and with which the committed branch was
+ * made: 8 segments, accuracy 1e-8, a 20 s transient, 12 Newton steps, no log. A
+ * branch's section and templates are those of the settings it was made with. */
+cont_settings cont_default_settings(void);
+
 /* The shooting problem's user data: the map first (its flow and phase condition
  * cast the pointer to stride_map), then what the parameter setter needs. */
 typedef struct cont_ctx {

@@ -448,3 +448,13 @@ horse_config stride_map_at_accuracy(const horse_config *cfg, double accuracy)
     c.sim.event_window = accuracy * 1e-2;
     return c;
 }
+
+int stride_map_start_state(const stride_map *m, const double *x0, horse_state *s)
+{
+    stride_map_unpack(&m->tmpl[0], x0, s);
+    stride_map_normalize(s, 0.0);
+    for (int l = 0; l < LIMB_COUNT; l++)
+        if (s->ctrl.phase[l] == PHASE_STANCE && m->tmpl[0].ctrl.t_off[l] >= 0.0)
+            return l;
+    return -1;
+}

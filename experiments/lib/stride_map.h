@@ -56,6 +56,13 @@ int stride_map_pack(const horse_state *s, double *v);
 void stride_map_unpack(const horse_state *tmpl, const double *v, horse_state *s);
 void stride_map_normalize(horse_state *s, double origin);
 
+/* The start of a gait file on the cycle: the packed section state x0 on m's section
+ * template, at t = 0 and x = 0 (a `[state]` section). Returns the limb whose stance
+ * foot is in its lift-off debounce on the section (such a start cannot be written:
+ * at t = 0 its t_off would be negative, which the controller reads as "in the
+ * ground"), or -1. */
+int stride_map_start_state(const stride_map *m, const double *x0, horse_state *s);
+
 /* The mean forward speed (m/s) over one period from the packed state x on
  * the section: the back pin's travel on sim over `period` s. NAN if that run
  * fails. */
