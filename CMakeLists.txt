@@ -181,7 +181,8 @@ add_library(horse_analysis STATIC
     experiments/lib/family.c
     experiments/lib/continuation.c
     experiments/lib/branch_file.c
-    experiments/lib/stride_modes.c)
+    experiments/lib/stride_modes.c
+    experiments/lib/param_scan.c)
 target_include_directories(horse_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/lib)
 target_link_libraries(horse_analysis PUBLIC horse_model horse_shooting PkgConfig::INIH PkgConfig::GSL
     Threads::Threads m)
@@ -214,6 +215,7 @@ add_library(horse_cli STATIC
     experiments/cli/regress.c
     experiments/cli/touchdown.c
     experiments/cli/orbit.c
+    experiments/cli/scan.c
     experiments/cli/continuation.c
     experiments/cli/continuation_verify.c
     experiments/cli/gait.c)

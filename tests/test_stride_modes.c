@@ -10,6 +10,9 @@
 #define N 5
 #define K 41
 
+/* The sequences' fixed point. */
+static const double c[N] = {0.7, -0.1, 6.8, 0.02, 1.0};
+
 /* x_{k+1} - c = M (x_k - c), M = B D B^-1 with D block-diagonal: a complex pair
  * (a +- bi), a real r, a fast real f and 0. The states are rows of x. */
 static void sequence(double a, double b, double r, double f, double x[K][N])
@@ -23,7 +26,6 @@ static void sequence(double a, double b, double r, double f, double x[K][N])
         {0.0, 0.1, 0.0, 2.0, 0.0},
         {0.1, 0.0, 0.2, 0.0, 1.0},
     };
-    static const double c[N] = {0.7, -0.1, 6.8, 0.02, 1.0};
     double z[N] = {1e-3, -2e-3, 1.5e-3, 1e-3, 5e-4};
     for (int k = 0; k < K; k++) {
         for (int i = 0; i < N; i++) {
@@ -47,7 +49,7 @@ int main(void)
 
     /* A complex pair leads: -0.8 +- 0.3i (|mu| 0.8544), then 0.5, 0.05, 0. */
     sequence(-0.8, 0.3, 0.5, 0.05, x);
-    int rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, 6, &m);
+    int rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, 6, &m, NULL);
     CHECK(rc == ANALYSIS_OK, "fit: %s", m.err);
     CHECK_NEAR(m.max_modulus, hypot(0.8, 0.3), 1e-6, "leading modulus of the pair");
     CHECK_NEAR(m.re[0], -0.8, 1e-6, "its real part");
@@ -56,10 +58,17 @@ int main(void)
           stride_modes_kind(m.re[0], m.im[0]));
     CHECK(m.fit_residual < 1e-8, "an exactly linear sequence is fitted exactly: %g",
           m.fit_residual);
+    /* Its fixed point from the first 8 states alone, long before it has settled. */
+    double fixed8[N];
+    rc = stride_modes_fit(&x[0][0], N, 8, N, 1e-10, 5, &m, fixed8);
+    CHECK(rc == ANALYSIS_OK, "fit on 8 states: %s", m.err);
+    for (int i = 0; i < N; i++)
+        CHECK(fabs(fixed8[i] - c[i]) < 1e-9, "the cycle's entry %d from 8 states: %.12g, not %g", i,
+              fixed8[i], c[i]);
 
     /* A real negative multiplier leads: -0.93 over a pair of modulus 0.5. */
     sequence(0.3, 0.4, -0.93, 0.1, x);
-    rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, 6, &m);
+    rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, 6, &m, NULL);
     CHECK(rc == ANALYSIS_OK, "fit: %s", m.err);
     CHECK_NEAR(m.max_modulus, 0.93, 1e-6, "leading modulus, real");
     CHECK(strcmp(stride_modes_kind(m.re[0], m.im[0]), "real -") == 0, "kind %s",
@@ -67,23 +76,28 @@ int main(void)
 
     /* A growing mode (an unstable cycle) is measured as well: 1.05. */
     sequence(-0.5, 0.2, 1.05, 0.2, x);
-    rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, 6, &m);
+    double fixed[N];
+    rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, 6, &m, fixed);
     CHECK(rc == ANALYSIS_OK, "fit: %s", m.err);
     CHECK_NEAR(m.max_modulus, 1.05, 1e-6, "a growing mode");
     CHECK(strcmp(stride_modes_kind(m.re[0], m.im[0]), "real +") == 0, "kind %s",
           stride_modes_kind(m.re[0], m.im[0]));
+    /* The fixed point the sequence runs away from is found all the same. */
+    for (int i = 0; i < N; i++)
+        CHECK(fabs(fixed[i] - c[i]) < 1e-9, "the unstable cycle's entry %d: %.12g, not %g", i,
+              fixed[i], c[i]);
 
     /* At most 2 modes, once the faster ones have died out (after 20 strides 0.5 has
      * fallen by 1e-6 against the pair's 4e-2): the pair alone. */
     sequence(-0.8, 0.3, 0.5, 0.05, x);
-    rc = stride_modes_fit(&x[20][0], N, K - 20, N, 1e-4, 2, &m);
+    rc = stride_modes_fit(&x[20][0], N, K - 20, N, 1e-4, 2, &m, NULL);
     CHECK(rc == ANALYSIS_OK && m.rank == 2, "rank %d", m.rank);
     CHECK_NEAR(m.max_modulus, hypot(0.8, 0.3), 1e-4, "the pair from two modes");
 
     /* Bad input. */
-    rc = stride_modes_fit(&x[0][0], N, 3, N, 1e-10, 6, &m);
+    rc = stride_modes_fit(&x[0][0], N, 3, N, 1e-10, 6, &m, NULL);
     CHECK(rc == ANALYSIS_BAD_INPUT && m.err[0], "three states are too few");
-    rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, STRIDE_MODES_MAX + 1, &m);
+    rc = stride_modes_fit(&x[0][0], N, K, N, 1e-10, STRIDE_MODES_MAX + 1, &m, NULL);
     CHECK(rc == ANALYSIS_BAD_INPUT, "too many modes");
     return check_summary();
 }

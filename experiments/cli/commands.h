@@ -78,6 +78,10 @@ void usage_touchdown(FILE *f);
 int cmd_orbit(int argc, char **argv);
 void usage_orbit(FILE *f);
 
+/* How the gallop's stability changes with one key, from simulation (docs/orbit.md). */
+int cmd_scan(int argc, char **argv);
+void usage_scan(FILE *f);
+
 /* Numerics: the work-precision study and the numerical regression check. */
 int cmd_precision(int argc, char **argv);
 void usage_precision(FILE *f);

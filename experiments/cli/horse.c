@@ -19,6 +19,7 @@ static const horse_command commands[] = {
     { "touchdown", "foot velocity at touchdown, force peaks, friction demand per limb", cmd_touchdown, usage_touchdown },
     { "table", "collect the sweep, cut and phases rows into the CSV and LaTeX tables", cmd_table, usage_table },
     { "orbit", "exact limit cycle by multiple shooting, its Floquet multipliers, a start on it", cmd_orbit, usage_orbit },
+    { "scan", "how the gallop's stability changes with one key: multipliers from simulation", cmd_scan, usage_scan },
     { "continue", "follow the limit cycle across speed (pseudo-arclength), its multipliers", cmd_continue, usage_continue },
     { "gait", "a gait at any speed of a family's verified stable range, started on its cycle", cmd_gait, usage_gait },
     { "precision", "work-precision study: error of each integrator and accuracy against a converged run", cmd_precision, usage_precision },

@@ -279,7 +279,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
     stride_modes sm;
     int k0 = a->fit_from - 1;
     int fit = stride_modes_fit(&states[k0][0], SHOOT_MAX_DIM, n + 1 - k0, n_prev,
-                               FOLLOW_MODES_TOL, FOLLOW_MODES_MAX, &sm);
+                               FOLLOW_MODES_TOL, FOLLOW_MODES_MAX, &sm, NULL);
     if (a->json) {
         printf("{\"gait\": ");
         cli_json_string(stdout, a->gait);

@@ -21,7 +21,7 @@ const char *stride_modes_kind(double re, double im)
 
 /* The packed touchdown states x_0..x_{k-1} (row k of x, dim entries each). */
 static int sample(horse_sim *sim, const horse_state *from, int skip, int k, double *x,
-                  int *dim, stride_modes *out)
+                  int *dim, stride_modes *out, horse_state *last)
 {
     horse_state s = *from, e;
     horse_result r;
@@ -53,11 +53,13 @@ static int sample(horse_sim *sim, const horse_state *from, int skip, int k, doub
         }
         s = e;
     }
+    if (last)
+        *last = s;
     return ANALYSIS_OK;
 }
 
 int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int strides,
-                          double rel_tol, int rank_max, stride_modes *out)
+                          double rel_tol, int rank_max, stride_modes *out, horse_state *last)
 {
     memset(out, 0, sizeof *out);
     out->max_modulus = NAN;
@@ -71,15 +73,41 @@ int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int
         snprintf(out->err, sizeof out->err, "out of memory");
         return ANALYSIS_FAILED;
     }
-    int rc = sample(sim, from, skip, k, x, &n, out);
+    int rc = sample(sim, from, skip, k, x, &n, out, last);
     if (rc == ANALYSIS_OK)
-        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out);
+        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out, NULL);
+    free(x);
+    return rc;
+}
+
+int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int strides,
+                        double rel_tol, int rank_max, stride_modes *out, horse_state *cycle)
+{
+    memset(out, 0, sizeof *out);
+    out->max_modulus = NAN;
+    if (strides < 2) {
+        snprintf(out->err, sizeof out->err, "needs at least 2 strides");
+        return ANALYSIS_BAD_INPUT;
+    }
+    int k = strides + 2, n = 0;
+    double *x = malloc((size_t)k * SHOOT_MAX_DIM * sizeof *x);
+    if (!x) {
+        snprintf(out->err, sizeof out->err, "out of memory");
+        return ANALYSIS_FAILED;
+    }
+    horse_state last;
+    double fixed[SHOOT_MAX_DIM];
+    int rc = sample(sim, from, skip, k, x, &n, out, &last);
+    if (rc == ANALYSIS_OK)
+        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out, fixed);
+    if (rc == ANALYSIS_OK)
+        stride_map_unpack(&last, fixed, cycle);
     free(x);
     return rc;
 }
 
 int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, int rank_max,
-                     stride_modes *out)
+                     stride_modes *out, double *fixed_point)
 {
     memset(out, 0, sizeof *out);
     out->max_modulus = NAN;
@@ -191,6 +219,31 @@ int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, 
         goto svd_done;
     }
     out->max_modulus = hypot(out->re[0], out->im[0]);
+    if (fixed_point) {
+        /* The fitted affine map's fixed point from the last state but one, x_{k-2}: x* =
+         * x_{k-2} + (I - A)^-1 d_{k-2}, with d_{k-2} (the last column of Y) and A on the
+         * modes' span. Defined whatever the multipliers' moduli, unless one is 1. */
+        double IA[STRIDE_MODES_MAX * STRIDE_MODES_MAX], w[STRIDE_MODES_MAX];
+        lapack_int piv[STRIDE_MODES_MAX];
+        for (int a = 0; a < r; a++) {
+            w[a] = 0.0;
+            for (int i = 0; i < n; i++)
+                w[a] += U[(size_t)i * p + a] * Y[(size_t)i * m + m - 1];
+            for (int b = 0; b < r; b++)
+                IA[a * r + b] = (a == b) - A[a * r + b];
+        }
+        if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, r, 1, IA, r, piv, w, 1) != 0) {
+            snprintf(out->err, sizeof out->err, "the fitted map has a multiplier 1: no fixed point");
+            rc = ANALYSIS_FAILED;
+            goto svd_done;
+        }
+        for (int i = 0; i < n; i++) {
+            double dx = 0.0;
+            for (int a = 0; a < r; a++)
+                dx += U[(size_t)i * p + a] * w[a];
+            fixed_point[i] = x[(size_t)(k - 2) * stride + i] + scale[i] * dx;
+        }
+    }
 svd_done:
     free(Xc);
     free(U);

@@ -28,17 +28,26 @@ typedef struct stride_modes {
 } stride_modes;
 
 /* From `from`, skip `skip` hind1 touchdowns, then sample `strides` + 2 of them and
- * fit. Singular values below rel_tol times the largest are noise (1e-6 suits
+ * fit; *last (unless NULL): the state at the last touchdown. Singular values below rel_tol times the largest are noise (1e-6 suits
  * accuracy 1e-10 and differences of 1e-4 and more); at most rank_max
  * (<= STRIDE_MODES_MAX) modes. A status code (status.h), 3 when the horse fell;
  * the message in out->err. */
 int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int strides,
-                          double rel_tol, int rank_max, stride_modes *out);
+                          double rel_tol, int rank_max, stride_modes *out, horse_state *last);
 
 /* The fit alone, on k touchdown states already sampled: state j is x[j * stride
- * .. j * stride + n - 1] (packed, stride_map_pack). */
+ * .. j * stride + n - 1] (packed, stride_map_pack). fixed_point (n entries, or NULL):
+ * the fitted affine map's fixed point, the cycle's touchdown state as the fit sees it
+ * (stable or not). */
 int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, int rank_max,
-                     stride_modes *out);
+                     stride_modes *out, double *fixed_point);
+
+/* As stride_modes_estimate, and *cycle: the fixed point of the fit as a touchdown
+ * state (the discrete state of the last touchdown sampled). Run again from *cycle, a
+ * start off the cycle by d is brought to about d^2: a step of Newton's method with the
+ * fitted Jacobian, for a stable cycle or not. */
+int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int strides,
+                        double rel_tol, int rank_max, stride_modes *out, horse_state *cycle);
 
 /* "real +", "real -" or "complex": the kind of the leading multiplier of a
  * result (re, im); complex when |im| > 1e-6 |mu|. */
