@@ -412,6 +412,14 @@ add_test(NAME test_gait_cmd
             ${CMAKE_CURRENT_SOURCE_DIR} 6.3 5.45 5.9 6.7)
 set_tests_properties(test_gait_cmd PROPERTIES LABELS "cli;orbit" TIMEOUT 600)
 
+# horse scan: bad input, one value on branch point 10 against horse continue --verify's
+# estimate, and the committed stability maps' boundaries and their agreement with the
+# crossing scan at k_neck 1000 (docs/orbit.md, "The stability map").
+add_test(NAME test_scan
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_scan.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_scan PROPERTIES LABELS "cli;orbit" TIMEOUT 600)
+
 # The lab (paper/lab/): the answer checker on good, wrong and malformed answers
 # (seconds), and the worked solutions run afresh through it against the committed key
 # (1-3 minutes on a shared 2-core machine), so the key cannot drift from the gaits.

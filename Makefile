@@ -169,6 +169,30 @@ continuation-crossings: all
 	HORSE=$(BUILD)/horse OUT=experiments/continuation/gallop-crossings.csv \
 	    bash experiments/scripts/crossing_scan.sh $(CONTINUATION_CROSSINGS_U)
 
+# Where in (speed, stance neck spring) the period-1 gallop is stable (docs/orbit.md, "The
+# stability map"): for each column, a speed of the paper-valued family (its cycle from
+# horse gait --unverified) or a gait of a table, horse scan moves controller.k_neck over
+# 300-1200 N m/rad (steps of 100, boundaries bisected to +-25) and fits the leading
+# multiplier to simulated strides twice; each column is a job (5-10 minutes of one core;
+# experiments/scripts/stability_map.sh: JOBS at a time, HORSE_JOBS_ON spreads them;
+# resumable). Into experiments/continuation/stability-map-{paper,soft-neck}.csv and their
+# -boundary.csv, which make figures draws (fig_stability_map).
+STABILITY_MAP_PAPER ?= 5.2 5.4 5.6 5.8 6.0 6.2 6.4 6.6 6.8 7.0 7.2 experiments/gaits/gallop-5.0.ini \
+                       experiments/gaits/gallop-7.4.ini experiments/gaits/gallop-7.6.ini
+STABILITY_MAP_SOFT ?= $(sort $(wildcard experiments/gaits/soft-neck/gallop-*.ini))
+.PHONY: stability-map
+stability-map: all
+	HORSE=$(BUILD)/horse OUT=experiments/continuation/stability-map-paper.csv \
+	    bash experiments/scripts/stability_map.sh $(STABILITY_MAP_PAPER)
+	HORSE=$(BUILD)/horse OUT=experiments/continuation/stability-map-soft-neck.csv \
+	    bash experiments/scripts/stability_map.sh $(STABILITY_MAP_SOFT)
+	for m in paper soft-neck; do \
+	    bash experiments/scripts/stability_boundary.sh experiments/continuation/stability-map-$$m.csv \
+	        > experiments/continuation/stability-map-$$m-boundary.csv.tmp && \
+	    mv experiments/continuation/stability-map-$$m-boundary.csv.tmp \
+	        experiments/continuation/stability-map-$$m-boundary.csv || exit 1; \
+	done
+
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
 paper-deps:

@@ -201,6 +201,15 @@ static int parse_args(int argc, char **argv, orbit_args *a)
 #define FOLLOW_MODES_TOL 1e-4
 #define FOLLOW_MODES_MAX 6
 
+/* The name of packed entry i < 12 (the coordinates without x). */
+static const char *mode_name(int i)
+{
+    static const char *const names[HORSE_NQ - 1] = {
+        "pitch", "z", "back", "neck", "hind1_angle", "hind2_angle", "fore1_angle",
+        "fore2_angle", "hind1_length", "hind2_length", "fore1_length", "fore2_length"};
+    return names[i];
+}
+
 static int follow_failure(int status, const horse_result *r)
 {
     fprintf(stderr, "horse orbit: --follow: %s (%s at t = %.4f s)\n", r->reason,
@@ -295,7 +304,10 @@ static int follow(const orbit_args *a, horse_sim *sim)
                    stride_modes_kind(sm.re[0], sm.im[0]));
             for (int j = 0; j < sm.rank; j++)
                 printf("%s[%.9g, %.9g]", j ? ", " : "", sm.re[j], sm.im[j]);
-            printf("]");
+            printf("], \"lead_mode\": {");
+            for (int i = 0; i < HORSE_NQ - 1; i++)
+                printf("%s\"%s\": %.6g", i ? ", " : "", mode_name(i), sm.lead_mode[i]);
+            printf("}");
         }
         printf("}");
         printf(", \"cycles\": [");
@@ -325,6 +337,12 @@ static int follow(const orbit_args *a, horse_sim *sim)
                    sm.fit_residual, sm.max_modulus, stride_modes_kind(sm.re[0], sm.im[0]));
             for (int j = 0; j < sm.rank; j++)
                 printf(" %.6f%+.6fi", sm.re[j], sm.im[j]);
+            printf("\n");
+            /* Which coordinates the leading mode moves: its eigenvector's entries (rad,
+             * m) over the largest, in horse_coordinate order without x. */
+            printf("leading mode, |entry| over the largest coordinate's:");
+            for (int i = 0; i < HORSE_NQ - 1; i++)
+                printf(" %s %.2f", mode_name(i), sm.lead_mode[i]);
             printf("\n");
         } else {
             printf("no multipliers fitted: %s\n", sm.err);

@@ -44,7 +44,7 @@ static const opt scan_opts[] = {
       "before the first value: run S s from the gait's start,\n"
       "to the next hind1 touchdown (default 0)" },
     { "--strides", OPT_INTEGER, ARG(strides), 2, 500, 0, "N", "a whole number", NULL,
-      "strides fitted per estimate, after 2 skipped (default 24)" },
+      "strides fitted per estimate, after 2 skipped (default 16)" },
     { "--accuracy", OPT_NUMBER, ARG(accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
       "integrator accuracy of the estimates (default 1e-10;\n"
       "the fixed-point steps run at 1e-8)" },
@@ -79,7 +79,7 @@ static const opt_command scan_command = {
     "Verdicts: stable (a and b agree within T, in kind too, both below 1), unstable\n"
     "(both above 1), unverified (they disagree), fell, failed (no period-1 gallop:\n"
     "the footfall order or the phases at a touchdown changed). A direction ends\n"
-    "after two values in a row that fell or failed. About 50 s of one core a value.\n"
+    "after two values in a row that fell or failed. About 40 s of one core a value.\n"
     "\n",
     "\n"
     "exit status: 0 scanned (whatever the verdicts), 1 a failure, 2 bad input,\n"
@@ -227,6 +227,18 @@ int cmd_scan(int argc, char **argv)
         fprintf(stderr, "horse scan: %s: %s = %g lies outside --min %g --max %g\n", a.gait,
                 a.vary, v0, a.min, a.max);
         return HORSE_EXIT_BAD_INPUT;
+    }
+    /* Both ends of the grid in the key's range before any work. */
+    for (int e = 0; e < 2; e++) {
+        horse_config c = cfg;
+        *(double *)((char *)&c + p->offset) = e ? a.max : a.min;
+        if (!horse_param_in_range(p, &c)) {
+            char range[128];
+            horse_param_range(p, range, sizeof range);
+            fprintf(stderr, "horse scan: %s %g: %s must lie in %s\n", e ? "--max" : "--min",
+                    e ? a.max : a.min, a.vary, range);
+            return HORSE_EXIT_BAD_INPUT;
+        }
     }
     if (cli_check_output("scan", NULL, 0, NULL, a.out))
         return HORSE_EXIT_BAD_INPUT;

@@ -25,7 +25,7 @@ scan_settings scan_default_settings(void)
     s.accuracy = 1e-10;
     s.settle_accuracy = 1e-8;
     s.skip = 2;
-    s.strides = 24;
+    s.strides = 16;
     s.eps = 1e-5;
     s.tolerance = 0.02;
     s.refine = 0;

@@ -38,7 +38,7 @@ typedef struct scan_settings {
                                   * most twice this (0: not bisected) */
 } scan_settings;
 
-/* Settled at accuracy 1e-8; then 2 touchdowns skipped and 24 strides fitted at
+/* Settled at accuracy 1e-8; then 2 touchdowns skipped and 16 strides fitted at
  * 1e-10 from disturbances of 1e-5 (at 1e-9 or with 1e-4 the two estimates can
  * disagree by 0.05: docs/orbit.md); tolerance 0.02; no bisection. */
 scan_settings scan_default_settings(void);

@@ -80,6 +80,44 @@ int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int
     return rc;
 }
 
+/* The leading eigenvector of the fitted map A (r x r, on the span of U's first r
+ * columns, p of them) back in the packed state's units: out->lead_mode. Left zero if
+ * LAPACK fails (the eigenvalues are already out). */
+static void lead_mode(int r, const double *A, const double *U, int p, int n,
+                      const double *scale, stride_modes *out)
+{
+    double m[STRIDE_MODES_MAX * STRIDE_MODES_MAX], vr[STRIDE_MODES_MAX * STRIDE_MODES_MAX];
+    double wr[STRIDE_MODES_MAX], wi[STRIDE_MODES_MAX], dummy[1];
+    memcpy(m, A, (size_t)r * r * sizeof *m);
+    if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', r, m, r, wr, wi, dummy, 1, vr, r) != 0)
+        return;
+    int j = 0;
+    for (int k = 1; k < r; k++)
+        if (hypot(wr[k], wi[k]) > hypot(wr[j], wi[j]))
+            j = k;
+    /* A complex pair's vector is vr[:, jr] + i vr[:, ji]. */
+    int jr = j, ji = -1;
+    if (wi[j] > 0)
+        ji = j + 1;
+    else if (wi[j] < 0) {
+        jr = j - 1;
+        ji = j;
+    }
+    double q_max = 0;
+    for (int i = 0; i < n; i++) {
+        double re = 0, im = 0;
+        for (int a = 0; a < r; a++) {
+            re += U[(size_t)i * p + a] * vr[a * r + jr];
+            im += ji >= 0 ? U[(size_t)i * p + a] * vr[a * r + ji] : 0;
+        }
+        out->lead_mode[i] = scale[i] * hypot(re, im);
+        if (i < HORSE_NQ - 1)
+            q_max = fmax(q_max, out->lead_mode[i]);
+    }
+    for (int i = 0; i < n && q_max > 0; i++)
+        out->lead_mode[i] /= q_max;
+}
+
 int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int strides,
                         double rel_tol, int rank_max, stride_modes *out, horse_state *cycle)
 {
@@ -219,6 +257,7 @@ int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, 
         goto svd_done;
     }
     out->max_modulus = hypot(out->re[0], out->im[0]);
+    lead_mode(r, A, U, p, n, scale, out);
     if (fixed_point) {
         /* The fitted affine map's fixed point from the last state but one, x_{k-2}: x* =
          * x_{k-2} + (I - A)^-1 d_{k-2}, with d_{k-2} (the last column of Y) and A on the

@@ -12,6 +12,7 @@
 #define HORSE_STRIDE_MODES_H
 
 #include "horse.h"
+#include "shooting.h"
 
 #define STRIDE_MODES_MAX 8
 
@@ -24,6 +25,9 @@ typedef struct stride_modes {
     double max_modulus;          /* of the leading one */
     double fit_residual;         /* ||Y - A X|| / ||Y|| of the fitted map on the data */
     double first_diff, last_diff;/* max-norm of the first and last difference fitted */
+    double lead_mode[SHOOT_MAX_DIM]; /* |entry| of the leading mode's eigenvector, packed
+                                  * state order and SI units, largest of the 12
+                                  * coordinates (stride_map_pack's first) 1 */
     char err[256];
 } stride_modes;
 

@@ -32,7 +32,8 @@
 # the paper's speed, or the fastest gait below it when 6.8 m/s has none
 # (experiments/scripts/figure_gaits.sh), GAIT_DIR (where the gallop-U.ini files are, default
 # experiments/gaits/soft-neck), OUT (default figures/out), BRANCH (the continuation branch that
-# fig_continuation plots, default experiments/continuation/gallop-branch.csv),
+# fig_continuation plots, default experiments/continuation/gallop-branch.csv), MAP_PAPER and
+# MAP_SOFT (the stability maps fig_stability_map draws, experiments/continuation/stability-map-*.csv),
 # FRICTION_DIR (the friction table, default experiments/gaits/friction).
 set -uo pipefail
 
@@ -255,6 +256,15 @@ if [ -f "$BRANCH" ]; then
         "gnuplot -e \"out='$OUT'; branch='$BRANCH'; verified='$VERIFIED'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation.pdf"
 else
     echo "figures: note: $BRANCH does not exist (make continuation): no fig_continuation" >&2
+fi
+# The stability maps are committed data too (make stability-map, about 1.5 hours on 2 cores).
+MAP_PAPER=${MAP_PAPER:-experiments/continuation/stability-map-paper.csv}
+MAP_SOFT=${MAP_SOFT:-experiments/continuation/stability-map-soft-neck.csv}
+if [ -f "$MAP_PAPER" ] && [ -f "$MAP_SOFT" ]; then
+    add_job "fig stability map" "$OUT/fig_stability_map.png" "figures/fig_stability_map.gp $GP_COMMON $MAP_PAPER ${MAP_PAPER%.csv}-boundary.csv $MAP_SOFT ${MAP_SOFT%.csv}-boundary.csv" \
+        "gnuplot -e \"out='$OUT'; map_paper='$MAP_PAPER'; map_soft='$MAP_SOFT'\" figures/fig_stability_map.gp && $PDF_DATE $OUT/fig_stability_map.pdf"
+else
+    echo "figures: note: $MAP_PAPER or $MAP_SOFT does not exist (make stability-map): no fig_stability_map" >&2
 fi
 prec_inputs="figures/fig_precision.gp $GP_COMMON"
 for s in $PRECISION_GAITS; do prec_inputs+=" $DATA/precision/$s.csv"; done
