@@ -412,6 +412,12 @@ add_test(NAME test_gait_cmd
             ${CMAKE_CURRENT_SOURCE_DIR} 6.3 5.45 5.9 6.7)
 set_tests_properties(test_gait_cmd PROPERTIES LABELS "cli;orbit" TIMEOUT 600)
 
+# The distance slid (docs/figures.md): the model's L_slid against the sampled path.
+add_test(NAME test_slid
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_slid.sh $<TARGET_FILE:horse>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_slid PROPERTIES LABELS "physics;model" TIMEOUT 120)
+
 # horse scan: bad input, one value on branch point 10 against horse continue --verify's
 # estimate, and the committed stability maps' boundaries and their agreement with the
 # crossing scan at k_neck 1000 (docs/orbit.md, "The stability map").

@@ -161,6 +161,13 @@ typedef struct horse_sample {
                                                       the first, and after a restart from a state) */
     double slip[LIMB_COUNT];                    /* m, how far the foot's anchor has slid since its latest
                                                    touchdown (ground.mu > 0; + forward) */
+    double slid[LIMB_COUNT];                    /* m, the distance it has slid since then: the path,
+                                                   integrated by the model (a foot that slides forward
+                                                   and back has slid both ways) */
+    double lo_slip[LIMB_COUNT], lo_slid[LIMB_COUNT]; /* m, slip and slid of the foot's latest
+                                                   completed stance, recorded at its lift-off (0
+                                                   before the first, and after a restart from a
+                                                   state) */
     double hip_torque[LIMB_COUNT];              /* N m, as applied (+ protracting) */
     double leg_force[LIMB_COUNT];               /* N, as applied */
     /* Energy book (J). mechanical = kinetic + gravity + elastic (ground and stop springs).

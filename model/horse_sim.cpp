@@ -29,6 +29,13 @@ struct Discrete {
     int contact[LIMB_COUNT];       // foot in the ground
     double anchor_x[LIMB_COUNT];   // m, where the foot touched down
     double td_vx[LIMB_COUNT], td_vz[LIMB_COUNT];  // m/s, foot velocity at its latest touchdown
+    // m, the path the anchor has slid this stance up to its latest stick-slip change
+    // (slid_done), the net slip there (slip_mark), and the net slip and path of the
+    // latest completed stance. Within one slide the anchor never turns (it would
+    // have to pass through the friction cone, a SlipEvent), so the path is the sum
+    // of the net slips between the events: exact, and no extra integrated state.
+    double slid_done[LIMB_COUNT], slip_mark[LIMB_COUNT];
+    double lo_slip[LIMB_COUNT], lo_slid[LIMB_COUNT];
     double k_scale;                // ground stiffness / nominal
     int ground_stage;              // 0 waiting for change_time, 1 waiting for an aerial phase, 2 changed
     double lost_elastic;           // J, horizontal spring energy released at lift-off
@@ -150,6 +157,13 @@ struct horse_sim {
     {
         horse_sensors in;
         efforts(s, e, &in);
+    }
+
+    // m, the net slip of the foot's anchor since its touchdown, and the path.
+    double slip(const State &s, int i) const { return raw(forces.getZ(s))[z0 + Z_SLIP + i]; }
+    double slid(const State &s, const Discrete &d, int i) const
+    {
+        return d.slid_done[i] + std::fabs(slip(s, i) - d.slip_mark[i]);
     }
 
     // m, where the foot's horizontal ground spring is anchored now.
@@ -293,6 +307,7 @@ public:
             d.contact[limb_] = 1;
             d.anchor_x[limb_] = h_->foot(s, limb_)[0];
             h_->forces.updZ(s)[h_->z0 + Z_SLIP + limb_] = 0.0;
+            d.slid_done[limb_] = d.slip_mark[limb_] = 0.0;
             Vec3 v = h_->foot_velocity(s, limb_);
             d.td_vx[limb_] = v[0];
             d.td_vz[limb_] = v[1];
@@ -300,6 +315,8 @@ public:
             d.lost_elastic += plant_ground_liftoff_elastic(&h_->cfg.ground, d.k_scale, h_->foot(s, limb_)[0],
                                                            h_->anchor(s, d, limb_));
             d.contact[limb_] = 0;
+            d.lo_slip[limb_] = h_->slip(s, limb_);
+            d.lo_slid[limb_] = h_->slid(s, d, limb_);
         }
         if (h_->on_event)
             h_->on_event(touchdown_ ? HORSE_EV_TOUCHDOWN : HORSE_EV_LIFTOFF, limb_, s.getTime(), h_->user);
@@ -389,6 +406,9 @@ public:
     }
     void handleEvent(State &s, Real, bool &) const override
     {
+        Discrete &d = h_->upd_disc(s);
+        d.slid_done[limb_] = h_->slid(s, d, limb_);
+        d.slip_mark[limb_] = h_->slip(s, limb_);
         h_->discrete_event(s, false);
     }
 
@@ -710,6 +730,9 @@ static void fill_sample(const horse_sim *h, const State &s, double e0, horse_sam
         o->td_vx[i] = d.td_vx[i];
         o->td_vz[i] = d.td_vz[i];
         o->slip[i] = z[h->z0 + Z_SLIP + i];
+        o->slid[i] = h->slid(s, d, i);
+        o->lo_slip[i] = d.lo_slip[i];
+        o->lo_slid[i] = d.lo_slid[i];
         o->hip_torque[i] = e.cmd.hip_torque[i];
         o->leg_force[i] = e.cmd.leg_force[i];
         book.hip[i] = z[h->z0 + Z_HIP + i];
@@ -1014,6 +1037,7 @@ static void apply_state(const horse_sim *h, const horse_state &hs, State &s, boo
     for (int i = 0; i < LIMB_COUNT; i++) {
         d.contact[i] = hs.contact[i];
         d.anchor_x[i] = hs.anchor_x[i];
+        d.lo_slip[i] = d.lo_slid[i] = d.slid_done[i] = d.slip_mark[i] = 0.0;
     }
     d.ground_stage = hs.ground_stage;
     d.k_scale = plant_ground_k_scale(&h->cfg.ground, hs.ground_stage);

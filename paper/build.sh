@@ -29,7 +29,8 @@ for f in tables/table_params.tex tables/table_gaits.tex tables/table_mechanics.t
     tables/table_cost.tex tables/table_ground.tex tables/table_onsets.tex tables/gaits.csv \
     tables/table_robustness.tex tables/table_touchdown.tex \
     fig2_hind1_aerial.pdf fig3_hind.pdf fig4_hind_fore.pdf fig5_fore.pdf fig6_sequence.pdf \
-    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf fig_robustness.pdf fig_continuation.pdf fig_aerial.pdf fig_touchdown.pdf; do
+    fig7_disturbance.pdf fig8_stride.pdf fig9_cost.pdf fig_robustness.pdf fig_continuation.pdf fig_aerial.pdf fig_touchdown.pdf \
+    fig_stability_map.pdf; do
     [ -f "$OUT/$f" ] || missing+=("$OUT/$f")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -150,6 +151,16 @@ mkdir -p "$B"
         END { printf "\\newcommand{\\GridCrossings}{%s}\n", x ? x : "not computed" }' "$cf"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
+# The stability maps' tables (make stability-map): one row a speed.
+for m in paper:1000 soft-neck:500; do
+    f=experiments/continuation/stability-map-${m%%:*}.csv
+    if [ -f "$f" ] && [ -f "${f%.csv}-boundary.csv" ]; then
+        bash paper/stability_table.sh "$f" "${f%.csv}-boundary.csv" "${m##*:}" >"$B/map-${m%%:*}.tex.tmp" &&
+            mv "$B/map-${m%%:*}.tex.tmp" "$B/map-${m%%:*}.tex" || exit 1
+    else
+        echo "\\multicolumn{3}{l}{not computed (make stability-map)} \\\\" >"$B/map-${m%%:*}.tex"
+    fi
+done
 bash figures/numbers.sh "$OUT" "$DISTURB_GAIT" >"$B/numbers.tex.tmp"
 mv "$B/numbers.tex.tmp" "$B/numbers.tex"
 # The bands' verdicts go into the report whatever they are; the test is ctest's job.

@@ -75,8 +75,9 @@
 # limb (0 in the paper), and from 7.2 m/s a landing length short of full extension
 # (at 7.4 m/s hind1's shorter still, at 7.8 m/s hind1's alone). Its bands:
 #   friction_table  a gait at each of the paper's nine speeds.
-#   f_touchdown the touchdown band on the friction table, and no stance slips 1 cm or
-#               more (each stance's slip, the foot's anchor's travel).
+#   f_touchdown the touchdown band on the friction table, and no stance slides 1 cm or
+#               more (each stance's distance slid: the path of the foot's anchor, both
+#               ways, not its net displacement).
 #   f_friction  its largest |Fx| / Fz at most ground.mu + 0.01 (the Coulomb limit
 #               holds through the gallop; 0.01 for the 10 % threshold's sampling).
 #   f_onset_L   its kinematic retraction onsets, as onset_L.
@@ -94,6 +95,7 @@ declare -A KNOWN=(
     [f_onset_hind2]="on the friction table hind2 starts retracting at the paper's trigger too (hind1 perpendicular to the rump), 35-44 % of the time between the hind footfalls at 5.0-7.8 m/s against the horse's 60 %, as on the gait table (onset_hind2)"
     [f_onset_fore1]="the friction table's fore1 starts 33-41 ms after hind1 (21-25 ms at 5.0-5.6 m/s), and hind1 now starts 16-24 ms before it lands, so fore1 starts 5-21 ms after hind1's footfall: 17-29 % of the hind1-fore1 interval at 6.0-7.8 m/s and 6-10 % at 5.0-5.6 m/s against the horse's 70 %; it needs that long a lead to land slowly (docs/search.md)"
     [f_onset_fore2]="on the friction table fore2 starts at the paper's trigger (fore1 perpendicular to the body), 46-55 % of the time between the fore footfalls at 5.0-7.8 m/s against the horse's 70 %, as on the gait table at 6.8-7.8 m/s (45-46 %, onset_fore2)"
+    [f_touchdown]="measured as the distance slid (the path of the foot's anchor, both ways), fore1 slides 10.8-14.9 mm in its largest stance at 5.2-6.8 m/s, hind1 10.1 mm at 7.2 and hind2 10.2 mm at 7.8 m/s, against a band of 10 mm: the table was searched against the net displacement (4.8-8.9 mm for fore1, 9.1 mm for hind2 at 7.8 m/s), and at 7.2 m/s against its value at the last 1 kHz sample in contact (9.7 mm), where at the lift-off event hind1's net is 10.1 mm; it is to be searched again with the path in its criterion (experiments/scripts/gaits_friction.sh)"
     [co_fit]="the C_o that brings our cost of transport onto the horse reference lies below Table 2's error bars at every speed but 7.8 m/s: the reference is Taylor et al.'s incremental cost, quoted from memory, which is below a horse's gross cost (docs/figures.md), and our contact times are short"
 )
 
@@ -338,7 +340,7 @@ touchdown_bands() {
             if (v < 0) v = -v; print (v > 1.0 || (m != "" && (s == "nan" || s >= 0.01))) ? 1 : 0 }')
         if [ "$bad" = 0 ]; then st=PASS; else st=FAIL; fi
         if [ -n "$mu" ]; then
-            record "${prefix}touchdown" $st "$who $u m/s: $L lands at $(fmt %.2f "$v") m/s along the ground (mean), slips at most $(fmt %.1f "$(awk -v s="$sl" 'BEGIN { print (s == "nan") ? "nan" : 1000 * s }')") mm a stance; band |v| <= 1.0 m/s, slip < 10 mm"
+            record "${prefix}touchdown" $st "$who $u m/s: $L lands at $(fmt %.2f "$v") m/s along the ground (mean), slides at most $(fmt %.1f "$(awk -v s="$sl" 'BEGIN { print (s == "nan") ? "nan" : 1000 * s }')") mm a stance (the path); band |v| <= 1.0 m/s, slid < 10 mm"
             if is "$fr <= $mu + 0.01"; then st=PASS; else st=FAIL; fi
             record "${prefix}friction" $st "$who $u m/s: $L friction demand $(fmt %.2f "$fr") (largest |Fx|/Fz), band <= mu + 0.01 = $(awk -v m="$mu" 'BEGIN { print m + 0.01 }')"
         else
@@ -347,7 +349,7 @@ touchdown_bands() {
             record "${prefix}friction" $st "$who $u m/s: $L friction demand $(fmt %.2f "$fr") (largest |Fx|/Fz), band <= 1.0"
         fi
     done < <(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-        { print $c["speed_m_s"] "," $c["limb"] "," $c["td_vx_m_s_mean"] "," $c["slip_m_max"] "," $c["friction_max"] }' "$file")
+        { print $c["speed_m_s"] "," $c["limb"] "," $c["td_vx_m_s_mean"] "," $c["slid_m_max"] "," $c["friction_max"] }' "$file")
 }
 touchdown_bands "$out/tables/table_touchdown.csv" "" "gait table" ""
 

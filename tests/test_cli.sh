@@ -99,7 +99,7 @@ if [ "$status" -eq 0 ]; then
     header=$(head -n 1 "$work/X.csv" 2>/dev/null)
     required="t com_x com_z com_vx com_vz pitch pitch_rate body_x body_z back_angle neck_angle ground_k"
     for l in hind1 hind2 fore1 fore2; do
-        for c in contact phase fx fz angle angle_vertical length foot_x foot_z foot_vx foot_vz slip hip_torque leg_force; do
+        for c in contact phase fx fz angle angle_vertical length foot_x foot_z foot_vx foot_vz slip slid hip_torque leg_force; do
             required="$required ${l}_$c"
         done
     done
@@ -111,7 +111,7 @@ if [ "$status" -eq 0 ]; then
     done
     if [ -z "$missing" ]; then pass; else fail "CSV header lacks:$missing"; fi
     ncols=$(echo "$header" | tr ',' '\n' | wc -l)
-    if [ "$ncols" -eq 76 ]; then pass; else fail "CSV header has $ncols columns, expected 76"; fi
+    if [ "$ncols" -eq 80 ]; then pass; else fail "CSV header has $ncols columns, expected 80 (12 + 4 x 15 + 8)"; fi
     rows=$(($(wc -l <"$work/X.csv") - 1))
     # 1000 Hz over 0.2 s, the first sample at t = 0
     if [ "$rows" -ge 200 ] && [ "$rows" -le 202 ]; then pass; else fail "CSV has $rows rows"; fi

@@ -15,7 +15,8 @@
  *   braking: 0.5 x 50 ms x 1 = 25 N s; propulsive: 0.5 x 50 ms x 0.5 = 12.5,
  *   plus the j = 99 value: (0.18 / 2 + 0.18 / 2) ms = 0.18: 12.68 N s;
  *   td velocity (0.8, -2.5) m/s: touchdown force 4000 x 2.5 = 10 body weights;
- *   slip 0.001 j m: 0.099 m at the last sample in contact.
+ *   slip 0.001 j m in contact (0.099 m at the last sample); at the lift-off the
+ *   model records a net slip of 0.1 m and a path of 0.13 m, which count.
  * hind1, stance B: lands at 1.4505 s between samples, without a retraction
  *   since stance A (a retraction at 1.050 s came with the foot down), lifts off
  *   at 1.5005 s; samples 1.451 .. 1.500 s (j = 0..49); Fz = 1, Fx from -0.3 to
@@ -23,7 +24,8 @@
  *   impulse z: 0.5 (held back to 1.4505) + 49 + 0.25 (to zero at lift-off) =
  *   49.75 N s; braking 0.15 + 0.5 x 0.3 x 0.6 x 49 = 4.56; propulsive
  *   0.5 x 0.2 x 0.4 x 49 + 0.5 x 0.2 x 0.5 = 2.01; friction 0.3; td velocity
- *   (0.2, -0.5): 2 body weights; slip -0.002 m.
+ *   (0.2, -0.5): 2 body weights; slip -0.002 m, recorded at lift-off as a net
+ *   -0.002 m over a path of 0.005 m.
  * fore1 lands and lifts off before `after` (0.8 s): not counted. fore2 is
  * still in the ground when the stream ends: not counted. hind2 lifts off
  * between samples and is counted at the next one. A last stance lifting off
@@ -97,6 +99,15 @@ static void make_sample(int k, horse_sample *s)
         s->td_vx[LIMB_HIND1] = 0.2;
         s->td_vz[LIMB_HIND1] = -0.5;
     }
+    /* The model's record of the latest completed stance, from its lift-off on. */
+    if (k >= 1100 && k <= 1500) {
+        s->lo_slip[LIMB_HIND1] = 0.1;
+        s->lo_slid[LIMB_HIND1] = 0.13;
+    }
+    if (k > 1500) {
+        s->lo_slip[LIMB_HIND1] = -0.002;
+        s->lo_slid[LIMB_HIND1] = 0.005;
+    }
     if (k >= 1200 && k <= 1300) {
         s->contact[LIMB_HIND2] = 1;
         s->fz[LIMB_HIND2] = 0.5 * BW;
@@ -153,7 +164,8 @@ static void test_stream(void)
         CHECK_NEAR(a->propulsive, 12.68, 1e-9, "A propulsive");
         CHECK_NEAR(a->impulse_x, -12.32, 1e-9, "A impulse x");
         CHECK_NEAR(a->impulse_ratio, 12.32 / 101.0, 1e-12, "A impulse ratio");
-        CHECK_NEAR(a->slip, 0.099, 1e-12, "A slip");
+        CHECK_NEAR(a->slip, 0.1, 1e-12, "A slip, the net at lift-off");
+        CHECK_NEAR(a->slid, 0.13, 1e-12, "A slid, the path");
 
         CHECK(b->n_samples == 50, "B samples %d", b->n_samples);
         CHECK(isnan(b->retract_lead), "B landed without retracting: %g", b->retract_lead);
@@ -166,6 +178,7 @@ static void test_stream(void)
         CHECK_NEAR(b->braking, -4.56, 1e-9, "B braking");
         CHECK_NEAR(b->propulsive, 2.01, 1e-9, "B propulsive");
         CHECK_NEAR(b->slip, 0.002, 1e-12, "B slip");
+        CHECK_NEAR(b->slid, 0.005, 1e-12, "B slid");
     }
 
     const contact_limb_summary *h = &sum[LIMB_HIND1];
@@ -184,7 +197,8 @@ static void test_stream(void)
     CHECK_NEAR(h->friction.max, 1.25, 1e-12, "hind1 largest friction demand");
     CHECK_NEAR(h->friction.mean, 0.775, 1e-12, "hind1 mean friction demand");
     CHECK_NEAR(h->braking_bw_s.mean, -(25.0 + 4.56) / 2 / BW, 1e-12, "hind1 braking");
-    CHECK_NEAR(h->slip.max, 0.099, 1e-12, "hind1 largest slip");
+    CHECK_NEAR(h->slip.max, 0.1, 1e-12, "hind1 largest slip");
+    CHECK_NEAR(h->slid.max, 0.13, 1e-12, "hind1 largest slid");
 
     CHECK(sum[LIMB_HIND2].stances == 1, "hind2 lifted off after the last sample: counted");
     CHECK_NEAR(sum[LIMB_HIND2].stance_fz_bw.mean, 0.5, 1e-12, "hind2 stance peak");

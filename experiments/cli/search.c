@@ -132,9 +132,10 @@ static void search_epilog(FILE *f)
             "     around an unstable cycle (docs/orbit.md), scores less than a steady one\n"
             "  G  c / (1 + u / 1 m/s + s / 1 cm), u the largest over the limbs of the\n"
             "     mean foot speed along the ground at the touchdowns after 2 s (0 if a\n"
-            "     limb has none), s the largest slip of a stance after 2 s (0 on the\n"
-            "     no-slip ground), c the clean share of the strides after 2 s: the\n"
-            "     paper's feet meet the ground at its speed, in a clean gallop; with\n"
+            "     limb has none), s the largest distance slid in a stance after 2 s\n"
+            "     (the path, both ways; 0 on the no-slip ground), c the clean share\n"
+            "     of the strides after 2 s: the paper's feet meet the ground at its\n"
+            "     speed, in a clean gallop; with\n"
             "     --touchdown-over V, u is instead the sum over the limbs of each one's\n"
             "     mean foot speed above V (a limb that is not the worst still counts)\n"
             "  v  mean forward speed of the centre of mass from 2 s to the end (over the\n"
@@ -392,8 +393,8 @@ static void build_comment(text *t, const search *s, const search_args *a, int ar
         int rc = search_evaluate(s, x, &again);
         touch = rc == 0 ? again.touch : 0.0;
         text_add(t, "  the sum includes touchdown %g x G, G = %.4f (worst limb's mean foot\n"
-                    "  speed along the ground at touchdown %.3f m/s, largest slip of a\n"
-                    "  stance %.1f mm, after %g s)\n",
+                    "  speed along the ground at touchdown %.3f m/s, largest distance\n"
+                    "  slid in a stance %.1f mm, after %g s)\n",
                  s->touchdown, touch, rc == 0 ? again.touch_speed : NAN,
                  rc == 0 ? 1e3 * again.touch_slip : NAN, TRANSIENT);
         if (s->touchdown_over >= 0)

@@ -73,8 +73,13 @@ static void touchdown_synopsis(FILE *f)
             "                    ground.mu on a ground with friction)\n"
             "  impulse_ratio     |integral Fx dt| / integral Fz dt over the stance;\n"
             "  braking, propulsive  integrals of min(Fx, 0) and max(Fx, 0) (body weight s)\n"
-            "  slip              how far the foot slid in the stance (m; 0 on the\n"
-            "                    no-slip ground)\n"
+            "  slip              the net displacement of the foot's anchor over the\n"
+            "                    stance (m; 0 on the no-slip ground)\n"
+            "  slid              the distance it slid, the path: a foot that slides\n"
+            "                    forward and back has slid both ways, and the Coulomb\n"
+            "                    work is mu Fz times it (m). Both are integrated by the\n"
+            "                    model and recorded at the lift-off: no sample rate\n"
+            "                    enters them\n"
             "Body weight: the model's total mass x g. Sampled values depend on the\n"
             "sample rate: the impact force decays within about a millisecond of\n"
             "touchdown, so at 1 kHz impact_fz falls short of touchdown_fz.\n"
@@ -90,7 +95,7 @@ static const opt_command touchdown_command = {
     "body_weight_n, limb, stances, from_retraction, then for each measure\n"
     "NAME_mean, NAME_min, NAME_max with NAME td_vx_m_s, td_vz_m_s,\n"
     "retract_lead_s, touchdown_fz_bw, impact_fz_bw, stance_fz_bw, friction,\n"
-    "impulse_ratio, braking_bw_s, propulsive_bw_s, slip_m.\n"
+    "impulse_ratio, braking_bw_s, propulsive_bw_s, slip_m, slid_m.\n"
     "\n"
     "exit status: 0 done, 2 bad input (command line, gait file), 3 a horse fell,\n"
     "1 other failure (integrator, no stance after --after, I/O), 130\n"
@@ -139,6 +144,7 @@ static const struct {
     { "braking_bw_s", "braking", offsetof(contact_limb_summary, braking_bw_s) },
     { "propulsive_bw_s", "propulsive", offsetof(contact_limb_summary, propulsive_bw_s) },
     { "slip_m", "slip", offsetof(contact_limb_summary, slip) },
+    { "slid_m", "slid", offsetof(contact_limb_summary, slid) },
 };
 #define N_MEASURES (sizeof measures / sizeof measures[0])
 
@@ -271,7 +277,7 @@ static void write_tex(FILE *f, const touchdown_args *a, const gait_result *r, in
           "\\begin{table}[htbp]\n\\centering\n\\small\n\\begin{tabular}{rlrrrrrrrrrr}\n"
           "\\toprule\n"
           "$U$ (m/s) & limb & $v_x$ (m/s) & $v_z$ (m/s) & lead (ms) & $F_z^{td}$ & impact & "
-          "stance & $\\mu$ & $\\mu_{max}$ & $|I_x|/I_z$ & slip (mm) \\\\\n\\midrule\n",
+          "stance & $\\mu$ & $\\mu_{max}$ & $|I_x|/I_z$ & slid (mm) \\\\\n\\midrule\n",
           f);
     for (int g = 0; g < n; g++) {
         for (int i = 0; i < LIMB_COUNT; i++) {
@@ -281,7 +287,7 @@ static void write_tex(FILE *f, const touchdown_args *a, const gait_result *r, in
             fprintf(f, " & %s & %.2f & %.2f & %.1f & %.2f & %.2f & %.2f & %.2f & %.2f & %.3f & %.1f \\\\\n",
                     limb_name[i], s->td_vx.mean, s->td_vz.mean, 1e3 * s->retract_lead.mean,
                     s->touchdown_fz_bw.mean, s->impact_fz_bw.mean, s->stance_fz_bw.mean,
-                    s->friction.mean, s->friction.max, s->impulse_ratio.mean, 1e3 * s->slip.max);
+                    s->friction.mean, s->friction.max, s->impulse_ratio.mean, 1e3 * s->slid.max);
         }
         if (g + 1 < n)
             fputs("\\addlinespace\n", f);
@@ -307,7 +313,8 @@ static void write_tex(FILE *f, const touchdown_args *a, const gait_result *r, in
             "$F_z$ (%g Hz) in the first %g\\,\\%% of the stance, stance: in the rest; "
             "$\\mu$: the largest $|F_x|/F_z$ while $F_z > %g$\\,\\%% of body weight (mean and "
             "largest over the stances); $|I_x|/I_z$: the ratio of the impulses of a stance; "
-            "slip: the largest slide of a foot in a stance.}\n"
+            "slid: the largest distance a foot slid in a stance (its path; the net displacement "
+            "is the CSV's slip).}\n"
             "\\label{tab:%s}\n\\end{table}\n",
             ground, a->after, a->t_end, a->rate, 100 * CONTACT_IMPACT_FRACTION,
             100 * CONTACT_LOAD_FRACTION, a->label ? a->label : "touchdown");
@@ -361,16 +368,17 @@ static void print_text(FILE *f, const touchdown_args *a, const gait_result *r, i
                 "means over the stances (largest)\n",
                 r[g].gait, r[g].speed, r[g].mean_speed, a->after, r[g].body_weight);
         fprintf(f, "  limb   stances retracted  td_vx m/s  td_vz m/s  lead ms  Fz_td bw  "
-                   "impact bw  stance bw  friction   |Ix|/Iz  slip mm\n");
+                   "impact bw  stance bw  friction   |Ix|/Iz  slip mm  slid mm\n");
         for (int i = 0; i < LIMB_COUNT; i++) {
             const contact_limb_summary *s = &r[g].limb[i];
             fprintf(f,
                     "  %-6s %7d %9d %10.2f %10.2f %8.1f %9.2f %10.2f %10.2f %5.2f (%4.1f) %9.3f "
-                    "%8.2f\n",
+                    "%8.2f %5.2f (%4.1f)\n",
                     limb_name[i], s->stances, s->from_retraction, s->td_vx.mean, s->td_vz.mean,
                     1e3 * s->retract_lead.mean, s->touchdown_fz_bw.mean, s->impact_fz_bw.mean,
                     s->stance_fz_bw.mean, s->friction.mean, s->friction.max,
-                    s->impulse_ratio.mean, 1e3 * s->slip.mean);
+                    s->impulse_ratio.mean, 1e3 * s->slip.mean, 1e3 * s->slid.mean,
+                    1e3 * s->slid.max);
         }
     }
 }

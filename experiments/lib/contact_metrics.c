@@ -143,7 +143,10 @@ static void close_stance(contact_meter *m, int limb)
         s->touchdown_fz = m->ground_c_z > 0 && isfinite(s->td_vz)
                               ? m->ground_c_z * fmax(0.0, -s->td_vz)
                               : NAN;
-        s->slip = L->n > 0 ? fabs(L->last_slip) : NAN;
+        /* The model's values at the lift-off when a sample after it was seen (they do
+         * not depend on the output rate), else the last sample's in contact. */
+        s->slip = L->n > 0 || L->have_lo ? fabs(L->last_slip) : NAN;
+        s->slid = L->n > 0 || L->have_lo ? L->last_slid : NAN;
         measure_forces(m, L, s);
         if (m->n_stances == m->cap_stances) {
             size_t cap = m->cap_stances ? 2 * m->cap_stances : 256;
@@ -181,7 +184,8 @@ void contact_meter_event(int kind, int limb, double t, void *user)
         L->open = 1;
         L->need_velocity = 1;
         L->n = 0;
-        L->last_slip = 0.0;
+        L->last_slip = L->last_slid = 0.0;
+        L->have_lo = 0;
         break;
     case HORSE_EV_LIFTOFF:
         if (in_ground) {
@@ -214,6 +218,9 @@ int contact_meter_sample(const horse_sample *s, void *user)
             L->need_velocity = 0;
         }
         if (L->lifted) {
+            L->last_slip = s->lo_slip[i];
+            L->last_slid = s->lo_slid[i];
+            L->have_lo = 1;
             close_stance(m, i);
             continue;
         }
@@ -223,6 +230,7 @@ int contact_meter_sample(const horse_sample *s, void *user)
                 return 1;
             }
             L->last_slip = s->slip[i];
+            L->last_slid = s->slid[i];
         }
     }
     return m->out_of_memory;
@@ -255,13 +263,13 @@ static void stat_end(contact_stat *st)
 }
 
 /* Every statistic of a summary, for the loops that treat them alike. */
-#define N_STATS 11
+#define N_STATS 12
 static void stats_of(contact_limb_summary *o, contact_stat *all[N_STATS])
 {
     contact_stat *list[N_STATS] = { &o->td_vx, &o->td_vz, &o->retract_lead,
                                     &o->touchdown_fz_bw, &o->impact_fz_bw, &o->stance_fz_bw,
                                     &o->friction, &o->impulse_ratio, &o->braking_bw_s,
-                                    &o->propulsive_bw_s, &o->slip };
+                                    &o->propulsive_bw_s, &o->slip, &o->slid };
     memcpy(all, list, sizeof list);
 }
 
@@ -300,6 +308,7 @@ int contact_meter_finish(contact_meter *m, contact_limb_summary out[LIMB_COUNT],
         stat_add(&o->braking_bw_s, s->braking / bw);
         stat_add(&o->propulsive_bw_s, s->propulsive / bw);
         stat_add(&o->slip, s->slip);
+        stat_add(&o->slid, s->slid);
     }
     for (int i = 0; i < LIMB_COUNT; i++) {
         contact_limb_summary *o = &out[i];

@@ -29,8 +29,12 @@
  *   impulse_x, _z      integrals of Fx and Fz over the stance, N s; braking and
  *                      propulsive: the integrals of min(Fx, 0) and max(Fx, 0)
  *   impulse_ratio      |impulse_x| / impulse_z
- *   slip               |slip| of the last sample in contact (0 on the no-slip
- *                      ground), m
+ *   slip               |net displacement| of the foot's anchor over the stance
+ *                      (0 on the no-slip ground), m
+ *   slid               the distance it slid, the path (a foot that slides forward
+ *                      and back has slid both ways; Coulomb work is mu Fz times
+ *                      it), m; both integrated by the model and recorded at the
+ *                      lift-off, so neither depends on the output rate
  * The integrals are the trapezoid rule over the samples in contact, exact
  * for forces linear between samples (braking and propulsive are split where
  * Fx changes sign), with the first sample's force held back to the touchdown
@@ -53,7 +57,7 @@ typedef struct contact_stance {
     double friction;                    /* NAN if Fz never exceeded the load threshold */
     double impulse_x, impulse_z, braking, propulsive; /* N s */
     double impulse_ratio;
-    double slip;                        /* m */
+    double slip, slid;                  /* m */
     int n_samples;                      /* samples in contact */
 } contact_stance;
 
@@ -71,7 +75,7 @@ typedef struct contact_limb_summary {
     contact_stat td_vx, td_vz, retract_lead;
     contact_stat touchdown_fz_bw, impact_fz_bw, stance_fz_bw;
     contact_stat friction, impulse_ratio, braking_bw_s, propulsive_bw_s;
-    contact_stat slip;
+    contact_stat slip, slid;
 } contact_limb_summary;
 
 typedef struct contact_meter {
@@ -92,7 +96,8 @@ typedef struct contact_meter {
         double t_retract;               /* latest retraction start */
         int retract_pending;            /* it began in the air, no touchdown since */
         double *t, *fx, *fz;            /* the stance's samples in contact */
-        double last_slip;
+        double last_slip, last_slid;
+        int have_lo;                    /* last_*: the model's at the lift-off */
         size_t n, cap;
     } limb[LIMB_COUNT];
 } contact_meter;

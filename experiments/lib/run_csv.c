@@ -18,7 +18,7 @@ static const char *const limb_names[LIMB_COUNT] = { "hind1", "hind2", "fore1", "
 
 static const char *const limb_columns[] = {
     "contact", "phase", "fx", "fz", "angle", "angle_vertical", "length",
-    "foot_x", "foot_z", "foot_vx", "foot_vz", "slip", "hip_torque", "leg_force"
+    "foot_x", "foot_z", "foot_vx", "foot_vz", "slip", "slid", "hip_torque", "leg_force"
 };
 
 int run_csv_header(FILE *f)
@@ -39,10 +39,10 @@ int run_csv_row(FILE *f, const horse_sample *s)
             s->com_z, s->com_vx, s->com_vz, s->pitch, s->pitch_rate, s->body_x, s->body_z,
             s->back_angle, s->neck_angle, s->ground_k);
     for (int l = 0; l < LIMB_COUNT; l++)
-        fprintf(f, ",%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s->contact[l],
+        fprintf(f, ",%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s->contact[l],
                 s->phase[l], s->fx[l], s->fz[l], s->angle[l], s->angle_vertical[l],
                 s->length[l], s->foot_x[l], s->foot_z[l], s->foot_vx[l], s->foot_vz[l],
-                s->slip[l], s->hip_torque[l], s->leg_force[l]);
+                s->slip[l], s->slid[l], s->hip_torque[l], s->leg_force[l]);
     fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", s->e_kinetic, s->e_gravity,
             s->e_elastic, s->work_actuators, s->dissipated_ground, s->dissipated_stops,
             s->dissipated_friction, s->energy_balance);

@@ -26,7 +26,7 @@ typedef struct eval_ctx {
     int td_pending[LIMB_COUNT];
     double td_sum[LIMB_COUNT];  /* m/s, sum of |td_vx| */
     int td_n[LIMB_COUNT];
-    double slip_max;            /* m, the largest slip of a stance from TRANSIENT on */
+    double slip_max;            /* m, the largest distance slid in a stance from TRANSIENT on */
 } eval_ctx;
 
 static int eval_sample(const horse_sample *smp, void *user)
@@ -43,7 +43,7 @@ static int eval_sample(const horse_sample *smp, void *user)
         }
     if (smp->t >= TRANSIENT)
         for (int i = 0; i < LIMB_COUNT; i++)
-            x->slip_max = fmax(x->slip_max, fabs(smp->slip[i])); /* signed: + forward */
+            x->slip_max = fmax(x->slip_max, smp->slid[i]); /* the path, not the net slip */
     if (!x->have2 && smp->t >= TRANSIENT) {
         x->have2 = 1;
         x->t2 = smp->t;

@@ -18,7 +18,7 @@
 #define SPEED_TOLERANCE 0.02     /* relative speed error that costs nothing */
 #define SPEED_PENALTY 10.0       /* w = 1 / (1 + this * (error - tolerance)) */
 #define TOUCHDOWN_SCALE 1.0      /* m/s, foot speed along the ground that halves the touchdown bonus */
-#define SLIP_SCALE 0.01          /* m, slip in one stance that halves it (on a ground with friction) */
+#define SLIP_SCALE 0.01          /* m, distance slid in one stance that halves it (with friction) */
 
 /* The fitness sum without the steadiness term: C + T / S + M. */
 double search_fitness_sum(const search *s, int clean, double t_end, double margin);

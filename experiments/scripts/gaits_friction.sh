@@ -40,7 +40,8 @@
 # A speed is done when its gait passes experiments/scripts/gaits.sh's test (horse check
 # after 5 s and after 40 s, within 2 % of its speed) AND, in a 25 s horse
 # touchdown run on its own ground, every limb's mean foot speed along the ground
-# at touchdown is at most TD_MAX m/s and no stance slips SLIP_MAX m or more.
+# at touchdown is at most TD_MAX m/s and no stance slides SLIP_MAX m or more (the
+# distance slid, horse touchdown's slid_m: the path, both ways).
 # Until then its search goes on in experiments/gaits/friction/search/ (the best
 # gait so far, gallop-U.ini, and its checkpoint gallop-U.ini.ckpt), EXTEND
 # generations at a time, up to MAX_GENERATIONS; a gait that passes is copied into
@@ -106,7 +107,7 @@ passes_friction() {
         /^#/ { next }
         !header { for (i = 1; i <= NF; i++) col[$i] = i; header = 1; next }
         { v = $col["td_vx_m_s_mean"]; if (v < 0) v = -v
-          if (v > vmax || $col["slip_m_max"] >= smax) bad = 1; n++ }
+          if (v > vmax || $col["slid_m_max"] >= smax) bad = 1; n++ }
         END { exit bad || n != 4 }' "$csv"
     local ok=$?
     rm -f "$csv"
