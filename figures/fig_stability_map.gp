@@ -16,12 +16,11 @@ bnd(f) = f[1:strlen(f) - 4].'-boundary.csv'
 name = 'fig_stability_map'
 
 is(v) = strcol('verdict') eq v
-modulus = 'column("max_modulus_a")'
 
 do for [fmt in 'pdf png'] {
     eval term_for(fmt, name, 18, 8.5)
     keyfont = fmt eq 'pdf' ? ',6' : ',13'
-    set multiplot layout 1,2 title 'Where the period-1 gallop is stable: speed against the stance neck spring' margins 0.07, 0.90, 0.24, 0.86 spacing 0.07
+    set multiplot layout 1,2 title 'Where the period-1 gallop is stable: speed against the stance neck spring' margins 0.07, 0.90, 0.30, 0.86 spacing 0.07
     set grid lc rgb '#dddddd' lw 1 dt solid
     set xlabel 'speed of the gait (nominal U, m/s)'
     set ylabel 'stance neck spring k_{neck} (N m/rad)'
@@ -33,25 +32,26 @@ do for [fmt in 'pdf png'] {
     set palette defined (0.5 '#08306b', 0.8 '#4292c6', 0.95 '#c6dbef', 1.0 '#f7fbff')
     set cbrange [0.5:1]
     set cbtics 0.5, 0.1, 1
-    set key outside bottom center horizontal samplen 1 width -1 font keyfont
-    set label 90 '{/*0.75 Each point: the leading multiplier fitted to 32 simulated strides, twice (from the start and disturbed by 1e-4); filled: both agree within 0.02 and lie below 1.}' at screen 0.01, screen 0.05 left
-    set label 91 '{/*0.75 Each value starts on the cycle of its nearest stable neighbour. Bars: the boundary, bisected to {/Symbol \261}25 N m/rad; the letter gives what is lost there.}' at screen 0.01, screen 0.015 left
+    set key at screen 0.48, screen 0.13 center center horizontal maxcols 6 maxrows 1 samplen 1 width 0 font keyfont
+    set label 90 '{/*0.75 Each point settled on its own cycle; its leading multiplier fitted twice to 16 simulated strides (two disturbances); stable: both below 1, within 0.02.}' at screen 0.01, screen 0.065 left
+    set label 91 '{/*0.75 Bars: the boundary, bisected to {/Symbol \261}25 N m/rad. NS: a complex pair crosses |{/Symbol m}| = 1, F: -1, LP: +1; unmarked: falls or other footfalls.}' at screen 0.01, screen 0.02 left
     do for [panel = 1:2] {
         m = panel == 1 ? map_paper : map_soft
         b = bnd(m)
         k_table = panel == 1 ? 1000 : 500
         speeds = panel == 1 ? table_paper : table_soft
+        nsp = words(speeds)
         set title panel == 1 ? "(a) the paper-valued table's family (k_{neck} 1000)" : '(b) the soft-neck table (k_{neck} 500)'
-        if (panel == 2) { set colorbox user origin 0.915, 0.3 size 0.015, 0.5; set cblabel '|{/Symbol m}|_{max}' } else { unset colorbox }
-        plot m using 'speed_m_per_s':(is('stable') ? column('value') : NaN):@modulus with points pt 7 ps 1.3 lc palette notitle, \
-             m using 'speed_m_per_s':(is('stable') ? column('value') : NaN) with points pt 6 ps 1.3 lc rgb '#08306b' lw 0.5 title 'stable', \
-             m using 'speed_m_per_s':(is('unstable') ? column('value') : NaN) with points pt 4 ps 1.1 lc rgb '#b2182b' title 'unstable', \
-             m using 'speed_m_per_s':(is('unverified') ? column('value') : NaN) with points pt 6 ps 1.0 lc rgb '#999999' title 'estimates disagree', \
-             m using 'speed_m_per_s':(is('fell') ? column('value') : NaN) with points pt 2 ps 1.0 lc rgb '#000000' title 'falls', \
-             m using 'speed_m_per_s':(is('failed') ? column('value') : NaN) with points pt 1 ps 1.0 lc rgb '#000000' title 'other footfalls', \
+        if (panel == 2) { set colorbox user origin 0.915, 0.34 size 0.015, 0.48; set cblabel '|{/Symbol m}|_{max}'; unset ylabel; unset key } else { unset colorbox }
+        plot m using 'speed_m_per_s':(is('stable') ? column('value') : NaN):(column('max_modulus_a')) with points pt 7 ps 2.0 lc palette notitle, \
+             m using 'speed_m_per_s':(is('stable') ? column('value') : NaN) with points pt 6 ps 2.0 lc rgb '#08306b' lw 0.5 title 'stable', \
+             m using 'speed_m_per_s':(is('unstable') ? column('value') : NaN) with points pt 5 ps 1.6 lc rgb '#b2182b' title 'unstable', \
+             m using 'speed_m_per_s':(is('unverified') ? column('value') : NaN) with points pt 6 ps 1.6 lc rgb '#999999' title 'estimates disagree', \
+             m using 'speed_m_per_s':(is('fell') ? column('value') : NaN) with points pt 2 ps 1.4 lc rgb '#000000' title 'falls', \
+             m using 'speed_m_per_s':(is('failed') ? column('value') : NaN) with points pt 1 ps 1.4 lc rgb '#000000' title 'other footfalls', \
              b using 'speed_m_per_s':'value_mid':(abs(column('value_stable') - column('value_not')) / 2) with yerrorbars pt 0 lw 2 lc rgb '#000000' notitle, \
              b using 'speed_m_per_s':'value_mid':(strcol('type') eq 'Neimark-Sacker' ? 'NS' : strcol('type') eq 'flip' ? 'F' : strcol('type') eq 'fold' ? 'LP' : '') with labels offset 1.3, 0 left font keyfont notitle, \
-             sample [i=1:words(speeds):1] '+' using (word(speeds, int(i)) + 0):(k_table) with points pt 3 ps 2.2 lc rgb '#ef8a62' lw 1.5 title "the table's gaits"
+             [i=1:nsp:1] '+' using (word(speeds, int(i)) + 0):(k_table) with points pt 12 ps 3.2 lc rgb '#ef8a62' lw 1.5 title "the table's gaits"
     }
     unset multiplot
     unset output

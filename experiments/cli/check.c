@@ -83,8 +83,9 @@ static const opt_command check_command = {
     "slope (per cycle) and p-value of each of the three quantities, mean speed\n"
     "and its error against the gait's speed (gait.speed) in %, stride frequency,\n"
     "spread of the cycle durations, mean stride length, clean cycles and the\n"
-    "verdict. --json prints the same as one object (keys cycles, slopes,\n"
-    "p_values, t_stats, verdict, ...).\n"
+    "verdict, whose first word is stable, unstable or fell, as the exit status\n"
+    "(0, 4, 3), with the reason after it. --json prints the same as one object\n"
+    "(keys cycles, slopes, p_values, t_stats, verdict, ...).\n"
     "\n"
     "--also-transient tests a second window of the same run (the paper's 20\n"
     "cycles after 5 s and a long run's 45 after 40 s, in one simulation): the\n"
@@ -421,7 +422,7 @@ static void judge(outcome *o)
     const horse_result *r = o->res;
     size_t len = sizeof o->verdict;
     if (r->status == HORSE_FELL) {
-        snprintf(o->verdict, len, "unstable: fell at t = %.3f s: %s (after %d of %d cycles)",
+        snprintf(o->verdict, len, "fell: at t = %.3f s: %s (after %d of %d cycles)",
                  r->t_end, r->reason, o->n, o->wanted);
         o->exit_status = HORSE_EXIT_FELL;
         return;
