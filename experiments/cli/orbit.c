@@ -201,15 +201,6 @@ static int parse_args(int argc, char **argv, orbit_args *a)
 #define FOLLOW_MODES_TOL 1e-4
 #define FOLLOW_MODES_MAX 6
 
-/* The name of packed entry i < 12 (the coordinates without x). */
-static const char *mode_name(int i)
-{
-    static const char *const names[HORSE_NQ - 1] = {
-        "pitch", "z", "back", "neck", "hind1_angle", "hind2_angle", "fore1_angle",
-        "fore2_angle", "hind1_length", "hind2_length", "fore1_length", "fore2_length"};
-    return names[i];
-}
-
 static int follow_failure(int status, const horse_result *r)
 {
     fprintf(stderr, "horse orbit: --follow: %s (%s at t = %.4f s)\n", r->reason,
@@ -306,7 +297,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
                 printf("%s[%.9g, %.9g]", j ? ", " : "", sm.re[j], sm.im[j]);
             printf("], \"lead_mode\": {");
             for (int i = 0; i < HORSE_NQ - 1; i++)
-                printf("%s\"%s\": %.6g", i ? ", " : "", mode_name(i), sm.lead_mode[i]);
+                printf("%s\"%s\": %.6g", i ? ", " : "", stride_modes_coordinate(i), sm.lead_mode[i]);
             printf("}");
         }
         printf("}");
@@ -342,7 +333,7 @@ static int follow(const orbit_args *a, horse_sim *sim)
              * m) over the largest, in horse_coordinate order without x. */
             printf("leading mode, |entry| over the largest coordinate's:");
             for (int i = 0; i < HORSE_NQ - 1; i++)
-                printf(" %s %.2f", mode_name(i), sm.lead_mode[i]);
+                printf(" %s %.2f", stride_modes_coordinate(i), sm.lead_mode[i]);
             printf("\n");
         } else {
             printf("no multipliers fitted: %s\n", sm.err);

@@ -125,7 +125,10 @@ static void write_csv(FILE *f, const scan_args *a, int argc, char **argv, const 
                 'a' + j, 'a' + j, 'a' + j, 'a' + j, 'a' + j, 'a' + j);
     for (int k = 0; k < SCAN_SETTLE_STEPS; k++)
         fprintf(f, ",settle_diff_%d", k + 1);
-    fprintf(f, ",first_diff_a,why\n");
+    fprintf(f, ",first_diff_a");
+    for (int i = 0; i < HORSE_NQ - 1; i++)
+        fprintf(f, ",mode_%s", stride_modes_coordinate(i));
+    fprintf(f, ",why\n");
     for (int k = 0; k < n; k++) {
         const scan_point *p = &pts[k];
         fprintf(f, "%d,%.9g,%.9g,%s,%d,%d", k, cfg->gait.speed, p->value,
@@ -146,7 +149,10 @@ static void write_csv(FILE *f, const scan_args *a, int argc, char **argv, const 
                 *c = ';';
         for (int k = 0; k < SCAN_SETTLE_STEPS; k++)
             fprintf(f, ",%.3e", p->settle_diff[k]);
-        fprintf(f, ",%.3e,%s\n", p->est[0].rank > 0 ? p->est[0].first_diff : NAN, why);
+        fprintf(f, ",%.3e", p->est[0].rank > 0 ? p->est[0].first_diff : NAN);
+        for (int i = 0; i < HORSE_NQ - 1; i++)
+            fprintf(f, ",%.3f", p->est[0].rank > 0 ? p->est[0].lead_mode[i] : NAN);
+        fprintf(f, ",%s\n", why);
     }
 }
 

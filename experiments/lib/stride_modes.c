@@ -12,6 +12,14 @@
 #include "status.h"
 #include "stride_map.h"
 
+const char *stride_modes_coordinate(int i)
+{
+    static const char *const names[HORSE_NQ - 1] = {
+        "pitch", "z", "back", "neck", "hind1_angle", "hind2_angle", "fore1_angle",
+        "fore2_angle", "hind1_length", "hind2_length", "fore1_length", "fore2_length"};
+    return i >= 0 && i < HORSE_NQ - 1 ? names[i] : "?";
+}
+
 const char *stride_modes_kind(double re, double im)
 {
     if (fabs(im) > 1e-6 * hypot(re, im))

@@ -53,6 +53,11 @@ int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, 
 int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int strides,
                         double rel_tol, int rank_max, stride_modes *out, horse_state *cycle);
 
+/* The name of packed entry i < HORSE_NQ - 1, the coordinates without x (stride_map_pack's
+ * first entries, horse_coordinate order): "pitch", "z", "back", "neck", "hind1_angle", ...,
+ * "fore2_length". */
+const char *stride_modes_coordinate(int i);
+
 /* "real +", "real -" or "complex": the kind of the leading multiplier of a
  * result (re, im); complex when |im| > 1e-6 |mu|. */
 const char *stride_modes_kind(double re, double im);
