@@ -36,17 +36,18 @@ typedef struct check_args {
 #define ARG(field) offsetof(check_args, field)
 
 static const opt check_opts[] = {
-    { "--cycles", OPT_INTEGER, ARG(cycles), 3, STRIDE_MAX - 1, 0, "N", "a whole number", NULL,
-      "cycles to test (default 20, at least 3)" },
+    { "--cycles", OPT_INTEGER, ARG(cycles), STABILITY_MIN_CYCLES, STABILITY_MAX_CYCLES, 0, "N", "a whole number", NULL,
+      "cycles to test (default " CLI_STR(STABILITY_CYCLES) ", at least "
+      CLI_STR(STABILITY_MIN_CYCLES) ")" },
     { "--transient", OPT_NUMBER, ARG(transient), 0, 1e5, 0, "S", "a time", "s",
-      "skip cycles starting before S seconds (default 5)" },
+      "skip cycles starting before S seconds (default " CLI_STR(STABILITY_TRANSIENT_S) ")" },
     { "--also-transient", OPT_NUMBER, ARG(also_transient), 0, 1e5, 0, "S", "a time", "s",
       "also test, in the same run, the cycles after S seconds\n"
       "(a second report; the first is the same as without it)" },
-    { "--also-cycles", OPT_INTEGER, ARG(also_cycles), 3, STRIDE_MAX - 1, 0, "N", "a whole number", NULL,
+    { "--also-cycles", OPT_INTEGER, ARG(also_cycles), STABILITY_MIN_CYCLES, STABILITY_MAX_CYCLES, 0, "N", "a whole number", NULL,
       "cycles of that second window (default: --cycles)" },
     { "--time", OPT_NUMBER, ARG(t_end), 0, 1e6, 1, "S", "a time", "s",
-      "longest run, s (default transient + 3 N 0.447 + 5,\n"
+      "longest run (default " STABILITY_RUN_LENGTH_TEXT ",\n"
       "or that of the second window when it is later)" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
       "override one gait-file key; repeatable, applied in order\n"
@@ -138,8 +139,8 @@ void usage_check(FILE *f)
 static int parse_args(int argc, char **argv, check_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->cycles = 20;
-    a->transient = 5.0;
+    a->cycles = STABILITY_CYCLES;
+    a->transient = STABILITY_TRANSIENT_S;
     a->also_transient = -1;
     int n_gaits;
     int rc = opt_parse(&check_command, a, argc, argv, &n_gaits);

@@ -14,6 +14,10 @@
 /* A whole finite number in [min, max]: 1 and *out set, else 0. */
 int cli_number(const char *s, double min, double max, double *out);
 
+/* A macro's value as a string literal, for --help: CLI_STR(ORBIT_SEGMENTS) is "8". */
+#define CLI_STR_(x) #x
+#define CLI_STR(x) CLI_STR_(x)
+
 /* Read the gait file, set the output interval (> 0: seconds between
  * samples; <= 0: keep the file's), apply the --set overrides in order and
  * check the result. On failure prints "horse CMD: message" to stderr and

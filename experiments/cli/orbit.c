@@ -40,18 +40,18 @@ typedef struct orbit_args {
 
 static const opt orbit_opts[] = {
     { "--segments", OPT_INTEGER, ARG(segments), 1, MAX_CUTS, 0, "N", "a whole number", NULL,
-      "shooting segments per stride, 1..32 (default 8)" },
+      "shooting segments per stride, 1..32 (default " CLI_STR(ORBIT_SEGMENTS) ")" },
     { "--tol", OPT_NUMBER, ARG(tol), 1e-14, 1e-2, 0, "X", "a number", NULL,
       "residual tolerance, state units (m, rad, m/s, rad/s, s;\n"
-      "default 1e-8)" },
+      "default " CLI_STR(ORBIT_TOL) ")" },
     { "--accuracy", OPT_NUMBER, ARG(accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
-      "integrator accuracy of the final stage (default 1e-10;\n"
+      "integrator accuracy of the final stage (default " CLI_STR(ORBIT_ACCURACY) ";\n"
       "events located to A^2 / 1000 s, or to Simbody's floor,\n"
       "2e-14 max(1, t) s, when that is larger)" },
     { "--coarse-accuracy", OPT_NUMBER, ARG(coarse_accuracy), 1e-13, 1e-3, 0, "A", "a number", NULL,
-      "accuracy of the first stage (default 1e-8)" },
+      "accuracy of the first stage (default " CLI_STR(ORBIT_COARSE_ACCURACY) ")" },
     { "--transient", OPT_NUMBER, ARG(transient), 0, 1e4, 0, "S", "a time", "s",
-      "simulated time before the reference pass, s (default 20)" },
+      "simulated time before the reference pass, s (default " CLI_STR(ORBIT_TRANSIENT_S) ")" },
     { "--average", OPT_INTEGER, ARG(average), 1, 1000, 0, "N", "a whole number", NULL,
       "start Newton from the mean of N consecutive strides'\n"
       "section states (default 1: one stride). For a gallop\n"
@@ -65,10 +65,10 @@ static const opt orbit_opts[] = {
       "Near the bifurcation Newton may return the period-1\n"
       "cycle traced twice (docs/orbit.md). Takes no --average" },
     { "--max-iter", OPT_INTEGER, ARG(max_iter), 1, 100, 0, "N", "a whole number", NULL,
-      "Newton steps per stage (default 10)" },
+      "Newton steps per stage (default " CLI_STR(ORBIT_MAX_ITER) ")" },
     { "--fd-step", OPT_NUMBER, ARG(fd_step), 1e-9, 1e-3, 0, "H", "a number", NULL,
       "finite-difference step of the final stage, state units\n"
-      "and s (default 1e-5, as the first stage)" },
+      "and s (default " CLI_STR(ORBIT_FD_STEP) ", as the first stage)" },
     { "--write-start", OPT_STRING, ARG(write_start), 0, 0, 0, "OUT", "a file name", NULL,
       "write the gait with a [state] section: the orbit at the\n"
       "section, t = 0 (a run from OUT starts on the cycle)" },
@@ -115,7 +115,7 @@ static const opt_command orbit_command = {
     "foot. The discrete state (phases, flags) along the stride is the reference\n"
     "pass's. The section: the hind1 foot at the height it has 3 ms before hind1\n"
     "starts retracting on the reference pass (the aerial phase). The stride is cut\n"
-    "into N segments (default 8) at fixed fractions of the period, each at least\n"
+    "into N segments (default " CLI_STR(ORBIT_SEGMENTS) ") at fixed fractions of the period, each at least\n"
     "1.5 ms from any event of the reference pass; the period is an unknown.\n"
     "Newton's method with finite-difference Jacobians (through the events) and\n"
     "UMFPACK: first at the coarse accuracy to 1e-6 (or 1e-5, where a new Jacobian\n"

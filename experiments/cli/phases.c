@@ -40,16 +40,16 @@ typedef struct phases_args {
 static const opt phases_opts[] = {
     { "--out", OPT_STRING, ARG(out), 0, 0, 0, "DIR", "a directory", NULL,
       "output directory (created if missing)" },
-    { "--cycles", OPT_INTEGER, ARG(cycles), 1, STRIDE_MAX - 2, 0, "N", "a whole number", NULL,
-      "cycles after the transient to choose from (default 20)" },
+    { "--cycles", OPT_INTEGER, ARG(cycles), 1, STABILITY_MAX_CYCLES, 0, "N", "a whole number", NULL,
+      "cycles after the transient to choose from (default " CLI_STR(STABILITY_CYCLES) ")" },
     { "--min-cycles", OPT_INTEGER, ARG(min_cycles), 1, STRIDE_MAX - 2, 0, "M", "a whole number",
       NULL, "fewest consecutive clean cycles accepted (default 3)" },
     { "--transient", OPT_NUMBER, ARG(transient), 0, 1e5, 0, "S", "a time", "s",
-      "skip cycles starting before S seconds (default 5)" },
+      "skip cycles starting before S seconds (default " CLI_STR(STABILITY_TRANSIENT_S) ")" },
     { "--rate", OPT_NUMBER, ARG(rate), 100, 1e5, 0, "HZ", "a rate", "Hz",
       "samples per second of the run (default 2000)" },
     { "--time", OPT_NUMBER, ARG(t_end), 1e-3, 1e5, 0, "S", "a time", "s",
-      "longest run (default transient + 3 N 0.447 + 5 s)" },
+      "longest run (default " STABILITY_RUN_LENGTH_TEXT ")" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
       "override one gait-file key (repeatable)" },
     { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
@@ -116,9 +116,9 @@ void usage_phases(FILE *f)
 static int parse_args(int argc, char **argv, phases_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->cycles = 20;
+    a->cycles = STABILITY_CYCLES;
     a->min_cycles = 3;
-    a->transient = 5.0;
+    a->transient = STABILITY_TRANSIENT_S;
     a->rate = 2000.0;
     int n_gaits;
     int rc = opt_parse(&phases_command, a, argc, argv, &n_gaits);

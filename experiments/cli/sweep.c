@@ -22,8 +22,6 @@
 /* ms after any touchdown left out of F_max; a literal, so --help can name it. */
 #define IMPACT_WINDOW_MS 5
 #define IMPACT_WINDOW (IMPACT_WINDOW_MS / 1e3)   /* s, exactly 0.005 */
-#define STR_(x) #x
-#define STR(x) STR_(x)
 #define ALPHA 0.05
 
 
@@ -45,12 +43,12 @@ typedef struct sweep_args {
 static const opt sweep_opts[] = {
     { "--out", OPT_STRING, ARG(out), 0, 0, 0, "FILE.csv", "a file name", NULL,
       "one row per gait (written to a temporary file, renamed)" },
-    { "--cycles", OPT_INTEGER, ARG(cycles), 3, STRIDE_MAX - 2, 0, "N", "a whole number", NULL,
-      "cycles measured (default 20)" },
+    { "--cycles", OPT_INTEGER, ARG(cycles), STABILITY_MIN_CYCLES, STABILITY_MAX_CYCLES, 0, "N", "a whole number", NULL,
+      "cycles measured (default " CLI_STR(STABILITY_CYCLES) ")" },
     { "--transient", OPT_NUMBER, ARG(transient), 0, 1e5, 0, "S", "a time", "s",
-      "skip cycles starting before S seconds (default 5)" },
+      "skip cycles starting before S seconds (default " CLI_STR(STABILITY_TRANSIENT_S) ")" },
     { "--time", OPT_NUMBER, ARG(t_end), 1e-3, 1e5, 0, "S", "a time", "s",
-      "longest run (default transient + 3 N 0.447 + 5 s)" },
+      "longest run (default " STABILITY_RUN_LENGTH_TEXT ")" },
     { "--set", OPT_SET, 0, 0, 0, 0, "S.K=V", NULL, NULL,
       "override one key in every gait (repeatable)" },
     { "--help", OPT_HELP, ARG(help), 0, 0, 0, NULL, NULL, NULL, "this text" },
@@ -74,7 +72,7 @@ static const opt_command sweep_command = {
     "  0.53 M^-0.316 ml O2/(kg m) at 20.1 J/ml, over g, at the model's mass M\n"
     "  [memory, derived]);\n"
     "  k_leg = F_max / delta_l (eq. 3): F_max the peak of the total vertical ground\n"
-    "  force in the cycle, impacts (the " STR(IMPACT_WINDOW_MS) " ms after any touchdown) left out,\n"
+    "  force in the cycle, impacts (the " CLI_STR(IMPACT_WINDOW_MS) " ms after any touchdown) left out,\n"
     "  delta_l the mean compression (rest length - length) of the legs in the\n"
     "  ground at that instant; also k_vert = F_max / the centre of mass's drop\n"
     "  from the cycle's first touchdown to its lowest point;\n"
@@ -117,8 +115,8 @@ void usage_sweep(FILE *f)
 static int parse_args(int argc, char **argv, sweep_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->cycles = 20;
-    a->transient = 5.0;
+    a->cycles = STABILITY_CYCLES;
+    a->transient = STABILITY_TRANSIENT_S;
     int rc = opt_parse(&sweep_command, a, argc, argv, &a->n_gaits);
     if (rc)
         return rc;

@@ -12,18 +12,18 @@
 void orbit_default_options(orbit_options *o)
 {
     memset(o, 0, sizeof *o);
-    o->segments = 8;
-    o->max_iter = 10;
+    o->segments = ORBIT_SEGMENTS;
+    o->max_iter = ORBIT_MAX_ITER;
     o->average = 1;
     o->strides = 1;
-    o->tol = 1e-8;
+    o->tol = ORBIT_TOL;
     o->accuracy = ORBIT_ACCURACY;
-    o->coarse_accuracy = 1e-8;
-    o->transient = 20.0;
+    o->coarse_accuracy = ORBIT_COARSE_ACCURACY;
+    o->transient = ORBIT_TRANSIENT_S;
     /* 1e-5, not smaller: the return map has kinks (see docs/orbit.md); at
      * 1e-6 the dominant multiplier came out 0.01 below what simulated
      * disturbances show, at 1e-5 it matched them. */
-    o->fd_step = 1e-5;
+    o->fd_step = ORBIT_FD_STEP;
 }
 
 int orbit_check_autonomous(const horse_config *cfg, char *err, size_t errlen)

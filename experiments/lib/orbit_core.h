@@ -14,6 +14,13 @@
 #include "stride_map.h"
 
 #define ORBIT_ACCURACY 1e-10
+/* The other defaults of orbit_default_options, as literals that --help prints. */
+#define ORBIT_SEGMENTS 8
+#define ORBIT_MAX_ITER 10
+#define ORBIT_TOL 1e-8
+#define ORBIT_COARSE_ACCURACY 1e-8
+#define ORBIT_TRANSIENT_S 20
+#define ORBIT_FD_STEP 1e-5
 #define ORBIT_REGRESS_TRANSIENT 40.0 /* s */
 #define ORBIT_REGRESS_AVERAGE 40     /* strides */
 #define ORBIT_REGRESS_SEGMENTS 16

@@ -35,11 +35,21 @@ typedef struct stability_report {
  * log holds fewer strides. */
 int stability_assess(const stride_log *log, int first, int n, double alpha, stability_report *out);
 
+/* The test's defaults, as literals so that --help can print them: the paper's 20
+ * running cycles, after a transient of 5 s. */
+#define STABILITY_CYCLES 20
+#define STABILITY_TRANSIENT_S 5
+/* The range of --cycles: a trend needs 3 points; the stride log holds STRIDE_MAX
+ * strides, one of them before the window and one unfinished after it. */
+#define STABILITY_MIN_CYCLES 3
+#define STABILITY_MAX_CYCLES (STRIDE_MAX - 2)
+
 /* The run a test of `cycles` strides after `transient` s needs by default (s): three
  * times the cycles at the paper's 0.447 s stride, and 5 s more, so that a slow or
  * unclean start still leaves the cycles. horse check, phases, sweep and the gait
- * metrics all use it. */
+ * metrics all use it; STABILITY_RUN_LENGTH_TEXT says it in --help. */
 double stability_run_length(double transient, int cycles);
+#define STABILITY_RUN_LENGTH_TEXT "transient + 3 N 0.447 + 5 s"
 
 #ifdef __cplusplus
 }
