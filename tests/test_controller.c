@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "controller.h"
 
 /* ------------------------------------------------------------------ */
@@ -46,47 +47,6 @@ _Static_assert(offsetof(horse_sensors, neck_rate) + sizeof(double) == sizeof(hor
                "neck_rate must be the last field of horse_sensors");
 _Static_assert(LIMB_COUNT == 4, "four limbs");
 _Static_assert(CONTROL_N_WITNESS == 5 + 2 * LIMB_COUNT, "witness layout as documented");
-
-/* ------------------------------------------------------------------ */
-/* Minimal check macros. */
-
-static int n_passed, n_failed;
-
-static void check_at(int ok, const char *file, int line, const char *what)
-{
-    if (ok) {
-        n_passed++;
-    } else {
-        n_failed++;
-        fprintf(stderr, "%s:%d: check failed: %s\n", file, line, what);
-    }
-}
-
-static void check_near_at(double a, double b, double tol, const char *file, int line,
-                          const char *sa, const char *sb)
-{
-    if (fabs(a - b) <= tol) {
-        n_passed++;
-    } else {
-        n_failed++;
-        fprintf(stderr, "%s:%d: check failed: %s = %.17g, expected %s = %.17g (tol %g)\n",
-                file, line, sa, a, sb, b, tol);
-    }
-}
-
-static void check_int_at(long a, long b, const char *file, int line, const char *sa, const char *sb)
-{
-    if (a == b) {
-        n_passed++;
-    } else {
-        n_failed++;
-        fprintf(stderr, "%s:%d: check failed: %s = %ld, expected %s = %ld\n", file, line, sa, a, sb, b);
-    }
-}
-
-#define CHECK(c) check_at(!!(c), __FILE__, __LINE__, #c)
-#define CHECK_NEAR(a, b, tol) check_near_at((a), (b), (tol), __FILE__, __LINE__, #a, #b)
-#define CHECK_INT(a, b) check_int_at((long)(a), (long)(b), __FILE__, __LINE__, #a, #b)
 
 #define TOL 1e-9 /* on forces, torques, margins of order 1..1000 */
 
@@ -170,9 +130,9 @@ static void check_phases_at(const horse_control_state *s, int h1, int h2, int f1
     const int want[LIMB_COUNT] = { h1, h2, f1, f2 };
     for (int i = 0; i < LIMB_COUNT; i++) {
         if (s->phase[i] == want[i]) {
-            n_passed++;
+            check_passed++;
         } else {
-            n_failed++;
+            check_failed++;
             fprintf(stderr, "%s:%d: check failed: phase[%s] = %s, expected %s\n", file, line,
                     control_limb_name(i), control_phase_name(s->phase[i]), control_phase_name(want[i]));
         }
@@ -188,7 +148,8 @@ static void check_settled_at(const horse_control_params *p, const horse_gait *g,
     horse_control_state c = *s;
     int n = control_update(p, g, &c, in);
     check_int_at(n, 0, file, line, "second control_update", "0");
-    check_at(memcmp(&c, s, sizeof c) == 0, file, line, "second control_update leaves the state unchanged");
+    check_at(memcmp(&c, s, sizeof c) == 0, file, line,
+             "second control_update leaves the state unchanged");
 }
 #define CHECK_SETTLED(p, g, s, in) check_settled_at((p), (g), (s), (in), __FILE__, __LINE__)
 
@@ -218,11 +179,11 @@ static horse_control_state hand_state(const horse_control_params *p, int h1, int
 
 static void test_names(void)
 {
-    for (int i = 0; i < LIMB_COUNT; i++) CHECK(control_limb_name(i) != NULL);
-    CHECK(control_phase_name(PHASE_SWING) != NULL);
-    CHECK(control_phase_name(PHASE_RETRACT) != NULL);
-    CHECK(control_phase_name(PHASE_HOLD) != NULL);
-    CHECK(control_phase_name(PHASE_STANCE) != NULL);
+    for (int i = 0; i < LIMB_COUNT; i++) CHECK_TRUE(control_limb_name(i) != NULL);
+    CHECK_TRUE(control_phase_name(PHASE_SWING) != NULL);
+    CHECK_TRUE(control_phase_name(PHASE_RETRACT) != NULL);
+    CHECK_TRUE(control_phase_name(PHASE_HOLD) != NULL);
+    CHECK_TRUE(control_phase_name(PHASE_STANCE) != NULL);
 }
 
 static void test_init(void)
@@ -234,13 +195,13 @@ static void test_init(void)
     control_init(&p, &s, 0.03);
     CHECK_PHASES(&s, PHASE_SWING, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     for (int i = 0; i < LIMB_COUNT; i++) {
-        CHECK(s.t_off[i] < 0.0);
-        CHECK(s.t_retract[i] == -1.0);
+        CHECK_TRUE(s.t_off[i] < 0.0);
+        CHECK_TRUE(s.t_retract[i] == -1.0);
         CHECK_INT(s.n_retract[i], 0);
     }
     CHECK_INT(s.hind1_extended, 1);
     CHECK_INT(s.hind1_clock_armed, 1);
-    CHECK(s.hind1_clock_time == 0.03);
+    CHECK_TRUE(s.hind1_clock_time == 0.03);
     CHECK_INT(s.fore1_clock_armed, 0);
     CHECK_INT(s.hind2_trigger_armed, 0);
     CHECK_INT(s.fore2_trigger_armed, 0);
@@ -252,9 +213,9 @@ static void test_init(void)
     horse_sensors in = air_sensors(&p, &g, 0.0);
     double w[CONTROL_N_WITNESS];
     control_witnesses(&p, &g, &s, &in, w);
-    CHECK_NEAR(w[W_HIND1_CLOCK], -0.03, 1e-15);
+    CHECK_CLOSE(w[W_HIND1_CLOCK], -0.03, 1e-15);
     for (int k = 0; k < CONTROL_N_WITNESS; k++)
-        if (k != W_HIND1_CLOCK) CHECK(w[k] == CONTROL_INACTIVE);
+        if (k != W_HIND1_CLOCK) CHECK_TRUE(w[k] == CONTROL_INACTIVE);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
 }
 
@@ -267,21 +228,21 @@ static void test_hind1_clock(void)
     control_init(&p, &s, 0.03);
 
     horse_sensors in = air_sensors(&p, &g, 0.029);
-    CHECK(witness(&p, &g, &s, &in, W_HIND1_CLOCK) < 0.0);
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_HIND1_CLOCK), -0.001, 1e-12);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND1_CLOCK) < 0.0);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_HIND1_CLOCK), -0.001, 1e-12);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_PHASES(&s, PHASE_SWING, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     CHECK_INT(s.hind1_clock_armed, 1);
 
     in.t = 0.03;
-    CHECK(witness(&p, &g, &s, &in, W_HIND1_CLOCK) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND1_CLOCK) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_PHASES(&s, PHASE_RETRACT, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     CHECK_INT(s.hind1_clock_armed, 0);
-    CHECK(s.t_retract[LIMB_HIND1] == 0.03);
+    CHECK_TRUE(s.t_retract[LIMB_HIND1] == 0.03);
     CHECK_INT(s.n_retract[LIMB_HIND1], 1);
     CHECK_INT(s.fore1_clock_armed, 1);
-    CHECK_NEAR(s.fore1_clock_time, 0.03 + 0.037, 1e-15);
+    CHECK_CLOSE(s.fore1_clock_time, 0.03 + 0.037, 1e-15);
     CHECK_INT(s.hind2_trigger_armed, 1);
     CHECK_INT(s.fore2_trigger_armed, 0);
     CHECK_INT(s.n_retract[LIMB_HIND2] + s.n_retract[LIMB_FORE1] + s.n_retract[LIMB_FORE2], 0);
@@ -290,20 +251,20 @@ static void test_hind1_clock(void)
     /* Now the clock witness is inactive, the fore1 clock and hind2 trigger active. */
     double w[CONTROL_N_WITNESS];
     control_witnesses(&p, &g, &s, &in, w);
-    CHECK(w[W_HIND1_CLOCK] == CONTROL_INACTIVE);
-    CHECK_NEAR(w[W_FORE1_CLOCK], -0.037, 1e-12);
-    CHECK_NEAR(w[W_HIND2_TRIGGER], -g.aerial_angle[LIMB_HIND1], 1e-15);
-    CHECK(w[W_FORE2_TRIGGER] == CONTROL_INACTIVE);
-    CHECK_NEAR(w[W_STOP_FIRST + LIMB_HIND1], p.retract_stop_angle - g.aerial_angle[LIMB_HIND1], 1e-15);
-    CHECK(w[W_STOP_FIRST + LIMB_HIND2] == CONTROL_INACTIVE);
+    CHECK_TRUE(w[W_HIND1_CLOCK] == CONTROL_INACTIVE);
+    CHECK_CLOSE(w[W_FORE1_CLOCK], -0.037, 1e-12);
+    CHECK_CLOSE(w[W_HIND2_TRIGGER], -g.aerial_angle[LIMB_HIND1], 1e-15);
+    CHECK_TRUE(w[W_FORE2_TRIGGER] == CONTROL_INACTIVE);
+    CHECK_CLOSE(w[W_STOP_FIRST + LIMB_HIND1], p.retract_stop_angle - g.aerial_angle[LIMB_HIND1], 1e-15);
+    CHECK_TRUE(w[W_STOP_FIRST + LIMB_HIND2] == CONTROL_INACTIVE);
 
     /* A clock handled late fires at the update's time (sensors.t), and the
      * next clock is timed from there. */
     control_init(&p, &s, 0.03);
     in = air_sensors(&p, &g, 0.05);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
-    CHECK(s.t_retract[LIMB_HIND1] == 0.05);
-    CHECK_NEAR(s.fore1_clock_time, 0.05 + 0.037, 1e-15);
+    CHECK_TRUE(s.t_retract[LIMB_HIND1] == 0.05);
+    CHECK_CLOSE(s.fore1_clock_time, 0.05 + 0.037, 1e-15);
 }
 
 /* The fore1 clock: 37 ms after hind1, arms the hind1 clock 0.41 s later and
@@ -319,26 +280,26 @@ static void test_fore1_clock(void)
 
     const double t_f1 = 0.03 + p.delay_hind1_to_fore1;
     in.t = t_f1 - 0.001;
-    CHECK(witness(&p, &g, &s, &in, W_FORE1_CLOCK) < 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_FORE1_CLOCK) < 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.phase[LIMB_FORE1], PHASE_SWING);
     CHECK_INT(s.fore1_clock_armed, 1);
 
     in.t = t_f1;
-    CHECK(witness(&p, &g, &s, &in, W_FORE1_CLOCK) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_FORE1_CLOCK) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_PHASES(&s, PHASE_RETRACT, PHASE_SWING, PHASE_RETRACT, PHASE_SWING);
     CHECK_INT(s.fore1_clock_armed, 0);
-    CHECK(s.t_retract[LIMB_FORE1] == t_f1);
+    CHECK_TRUE(s.t_retract[LIMB_FORE1] == t_f1);
     CHECK_INT(s.n_retract[LIMB_FORE1], 1);
     CHECK_INT(s.hind1_clock_armed, 1);
-    CHECK_NEAR(s.hind1_clock_time, t_f1 + 0.41, 1e-15);
+    CHECK_CLOSE(s.hind1_clock_time, t_f1 + 0.41, 1e-15);
     CHECK_INT(s.fore2_trigger_armed, 1);
     CHECK_INT(s.hind2_trigger_armed, 1); /* untouched */
     CHECK_SETTLED(&p, &g, &s, &in);
-    CHECK(witness(&p, &g, &s, &in, W_FORE1_CLOCK) == CONTROL_INACTIVE);
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_HIND1_CLOCK), -0.41, 1e-12);
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_FORE2_TRIGGER), -g.aerial_angle[LIMB_FORE1], 1e-15);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_FORE1_CLOCK) == CONTROL_INACTIVE);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_HIND1_CLOCK), -0.41, 1e-12);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_FORE2_TRIGGER), -g.aerial_angle[LIMB_FORE1], 1e-15);
 }
 
 /* Second-limb triggers fire at angle 0 of the first limb, not at +0.01. */
@@ -355,20 +316,20 @@ static void test_second_limb_triggers(void)
     /* hind2: driven by hind1's angle. */
     in.t = 0.04;
     in.limb_angle[LIMB_HIND1] = 0.01;
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_HIND2_TRIGGER), -0.01, 1e-15);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_HIND2_TRIGGER), -0.01, 1e-15);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.phase[LIMB_HIND2], PHASE_SWING);
     CHECK_INT(s.hind2_trigger_armed, 1);
 
     in.t = 0.045;
     in.limb_angle[LIMB_HIND1] = 0.0;
-    CHECK(witness(&p, &g, &s, &in, W_HIND2_TRIGGER) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND2_TRIGGER) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_PHASES(&s, PHASE_RETRACT, PHASE_RETRACT, PHASE_SWING, PHASE_SWING);
     CHECK_INT(s.hind2_trigger_armed, 0);
-    CHECK(s.t_retract[LIMB_HIND2] == 0.045);
+    CHECK_TRUE(s.t_retract[LIMB_HIND2] == 0.045);
     CHECK_INT(s.n_retract[LIMB_HIND2], 1);
-    CHECK(witness(&p, &g, &s, &in, W_HIND2_TRIGGER) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND2_TRIGGER) == CONTROL_INACTIVE);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* fore2: driven by fore1's angle, armed by the fore1 clock. */
@@ -379,18 +340,18 @@ static void test_second_limb_triggers(void)
     CHECK_INT(s.fore2_trigger_armed, 1);
     in.t = 0.08;
     in.limb_angle[LIMB_FORE1] = 0.01;
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_FORE2_TRIGGER), -0.01, 1e-15);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_FORE2_TRIGGER), -0.01, 1e-15);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.phase[LIMB_FORE2], PHASE_SWING);
     in.t = 0.085;
     in.limb_angle[LIMB_FORE1] = 0.0;
-    CHECK(witness(&p, &g, &s, &in, W_FORE2_TRIGGER) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_FORE2_TRIGGER) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_INT(s.phase[LIMB_FORE2], PHASE_RETRACT);
     CHECK_INT(s.fore2_trigger_armed, 0);
-    CHECK(s.t_retract[LIMB_FORE2] == 0.085);
+    CHECK_TRUE(s.t_retract[LIMB_FORE2] == 0.085);
     CHECK_INT(s.n_retract[LIMB_FORE2], 1);
-    CHECK(witness(&p, &g, &s, &in, W_FORE2_TRIGGER) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_FORE2_TRIGGER) == CONTROL_INACTIVE);
 
     /* A trigger whose condition already holds when it is armed fires in the
      * same control_update call: hind1 already behind the perpendicular when
@@ -425,7 +386,7 @@ static void test_second_limb_triggers(void)
         int fired = c.phase[LIMB_HIND2] == PHASE_RETRACT;
         if (fired != (w >= 0.0) || fired != (k <= 0)) agree = 0;
     }
-    CHECK(agree);
+    CHECK_TRUE(agree);
 }
 
 static void test_touchdown(void)
@@ -443,12 +404,12 @@ static void test_touchdown(void)
     in.contact[LIMB_HIND1] = 1;
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_PHASES(&s, PHASE_STANCE, PHASE_SWING, PHASE_SWING, PHASE_SWING);
-    CHECK(s.t_off[LIMB_HIND1] < 0.0);
+    CHECK_TRUE(s.t_off[LIMB_HIND1] < 0.0);
     CHECK_INT(s.n_retract[LIMB_HIND1], 1); /* a touchdown in RETRACT is no new retraction */
     CHECK_INT(control_pair_in_stance(&s, 0), 1);
     CHECK_INT(control_pair_in_stance(&s, 1), 0);
-    CHECK(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
-    CHECK(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* A retracting limb that lands already past the stop angle goes to stance. */
@@ -481,13 +442,13 @@ static void test_early_touchdown(void)
     control_init(&p, &s, 0.5);
     horse_sensors in = air_sensors(&p, &g, 0.2);
     in.contact[LIMB_HIND1] = 1;
-    CHECK(control_update(&p, &g, &s, &in) >= 1);
+    CHECK_TRUE(control_update(&p, &g, &s, &in) >= 1);
     CHECK_PHASES(&s, PHASE_STANCE, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     CHECK_INT(s.hind1_clock_armed, 0);
-    CHECK(s.t_retract[LIMB_HIND1] == 0.2);
+    CHECK_TRUE(s.t_retract[LIMB_HIND1] == 0.2);
     CHECK_INT(s.n_retract[LIMB_HIND1], 1);
     CHECK_INT(s.fore1_clock_armed, 1);
-    CHECK_NEAR(s.fore1_clock_time, 0.2 + 0.037, 1e-15);
+    CHECK_CLOSE(s.fore1_clock_time, 0.2 + 0.037, 1e-15);
     CHECK_INT(s.hind2_trigger_armed, 1);
     CHECK_SETTLED(&p, &g, &s, &in);
     /* The old clock time passes: nothing happens. */
@@ -503,13 +464,13 @@ static void test_early_touchdown(void)
     control_update(&p, &g, &s, &in); /* hind1 retracts, fore1 clock at 0.067 */
     in.t = 0.05;
     in.contact[LIMB_FORE1] = 1;
-    CHECK(control_update(&p, &g, &s, &in) >= 1);
+    CHECK_TRUE(control_update(&p, &g, &s, &in) >= 1);
     CHECK_INT(s.phase[LIMB_FORE1], PHASE_STANCE);
     CHECK_INT(s.fore1_clock_armed, 0);
-    CHECK(s.t_retract[LIMB_FORE1] == 0.05);
+    CHECK_TRUE(s.t_retract[LIMB_FORE1] == 0.05);
     CHECK_INT(s.n_retract[LIMB_FORE1], 1);
     CHECK_INT(s.hind1_clock_armed, 1);
-    CHECK_NEAR(s.hind1_clock_time, 0.05 + 0.41, 1e-15);
+    CHECK_CLOSE(s.hind1_clock_time, 0.05 + 0.41, 1e-15);
     CHECK_INT(s.fore2_trigger_armed, 1);
     in.t = 0.067; /* the disarmed clock's time passes: nothing */
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
@@ -523,9 +484,9 @@ static void test_early_touchdown(void)
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_STANCE);
     CHECK_INT(s.hind1_clock_armed, 1);
-    CHECK(s.hind1_clock_time == 0.5);
+    CHECK_TRUE(s.hind1_clock_time == 0.5);
     CHECK_INT(s.n_retract[LIMB_HIND1], 0);
-    CHECK(s.t_retract[LIMB_HIND1] == -1.0);
+    CHECK_TRUE(s.t_retract[LIMB_HIND1] == -1.0);
     CHECK_INT(s.fore1_clock_armed, 0);
     CHECK_INT(s.hind2_trigger_armed, 0);
     /* Its clock then fires on a stance limb: the limb stays in stance, the
@@ -534,10 +495,10 @@ static void test_early_touchdown(void)
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_STANCE);
     CHECK_INT(s.hind1_clock_armed, 0);
-    CHECK(s.t_retract[LIMB_HIND1] == 0.5);
+    CHECK_TRUE(s.t_retract[LIMB_HIND1] == 0.5);
     CHECK_INT(s.n_retract[LIMB_HIND1], 1);
     CHECK_INT(s.fore1_clock_armed, 1);
-    CHECK_NEAR(s.fore1_clock_time, 0.5 + 0.037, 1e-15);
+    CHECK_CLOSE(s.fore1_clock_time, 0.5 + 0.037, 1e-15);
     CHECK_INT(s.hind2_trigger_armed, 1);
 
     /* Rule off, fore1. */
@@ -563,7 +524,7 @@ static void test_early_touchdown(void)
     control_update(&p, &g, &s, &in);
     CHECK_INT(s.phase[LIMB_HIND2], PHASE_STANCE);
     CHECK_INT(s.hind2_trigger_armed, 0);
-    CHECK(witness(&p, &g, &s, &in, W_HIND2_TRIGGER) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND2_TRIGGER) == CONTROL_INACTIVE);
     in.t = 0.045;
     in.limb_angle[LIMB_HIND1] = -0.01;
     control_update(&p, &g, &s, &in);
@@ -580,31 +541,31 @@ static void test_liftoff_debounce(void)
     in.contact[LIMB_HIND1] = 1;
     in.limb_angle[LIMB_HIND1] = -0.2;
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
-    CHECK(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
 
     /* Foot leaves the ground at 1.0: recorded, still in stance. */
     in.t = 1.0;
     in.contact[LIMB_HIND1] = 0;
     control_update(&p, &g, &s, &in);
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_STANCE);
-    CHECK(s.t_off[LIMB_HIND1] == 1.0);
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1), -p.liftoff_debounce, 1e-12);
+    CHECK_TRUE(s.t_off[LIMB_HIND1] == 1.0);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1), -p.liftoff_debounce, 1e-12);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* 1 ms before the debounce ends: still stance, t_off kept. */
     in.t = 1.0 + p.liftoff_debounce - 0.001;
-    CHECK(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) < 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) < 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_STANCE);
-    CHECK(s.t_off[LIMB_HIND1] == 1.0);
+    CHECK_TRUE(s.t_off[LIMB_HIND1] == 1.0);
 
     /* At the end of the debounce: swing, hind1 no longer extended. */
     in.t = 1.0 + p.liftoff_debounce;
-    CHECK(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_SWING);
     CHECK_INT(s.hind1_extended, 0);
-    CHECK(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* Chatter: contact back within the debounce cancels the lift-off; the
@@ -613,18 +574,18 @@ static void test_liftoff_debounce(void)
     in = air_sensors(&p, &g, 1.0);
     in.limb_angle[LIMB_FORE1] = -0.2;
     control_update(&p, &g, &s, &in);
-    CHECK(s.t_off[LIMB_FORE1] == 1.0);
+    CHECK_TRUE(s.t_off[LIMB_FORE1] == 1.0);
     in.t = 1.003;
     in.contact[LIMB_FORE1] = 1;
     control_update(&p, &g, &s, &in);
     CHECK_INT(s.phase[LIMB_FORE1], PHASE_STANCE);
-    CHECK(s.t_off[LIMB_FORE1] < 0.0);
-    CHECK(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_FORE1) == CONTROL_INACTIVE);
+    CHECK_TRUE(s.t_off[LIMB_FORE1] < 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_LIFTOFF_FIRST + LIMB_FORE1) == CONTROL_INACTIVE);
     CHECK_SETTLED(&p, &g, &s, &in);
     in.t = 1.010;
     in.contact[LIMB_FORE1] = 0;
     control_update(&p, &g, &s, &in);
-    CHECK(s.t_off[LIMB_FORE1] == 1.010);
+    CHECK_TRUE(s.t_off[LIMB_FORE1] == 1.010);
     in.t = 1.012; /* past the first loss + debounce, not past the second */
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.phase[LIMB_FORE1], PHASE_STANCE);
@@ -662,17 +623,17 @@ static void test_retract_stop(void)
     in.t = 0.1;
     in.limb_angle[LIMB_HIND1] = p.retract_stop_angle + 0.01;
     in.limb_angle[LIMB_FORE1] = 0.5; /* fore1 retracts at 0.067, keep it protracted */
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1), -0.01, 1e-12);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1), -0.01, 1e-12);
     control_update(&p, &g, &s, &in); /* fires fore1 clock (and hind2 trigger: angle < 0) */
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_RETRACT);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     in.t = 0.11;
     in.limb_angle[LIMB_HIND1] = p.retract_stop_angle;
-    CHECK(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_INT(s.phase[LIMB_HIND1], PHASE_HOLD);
-    CHECK(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_STOP_FIRST + LIMB_HIND1) == CONTROL_INACTIVE);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* Moving back beyond the stop (or forward again) changes nothing in HOLD. */
@@ -702,14 +663,14 @@ static void test_hind1_extend(void)
     horse_sensors in = air_sensors(&p, &g, 1.0);
     in.contact[LIMB_FORE1] = in.contact[LIMB_FORE2] = 1;
     in.limb_angle[LIMB_HIND1] = p.hind1_extend_angle + 0.1; /* protracted enough, but not airborne */
-    CHECK(witness(&p, &g, &s, &in, W_HIND1_EXTEND) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND1_EXTEND) == CONTROL_INACTIVE);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.hind1_extended, 0);
 
     /* One stance limb is enough to forbid it. */
     s.phase[LIMB_FORE1] = PHASE_SWING;
     in.contact[LIMB_FORE1] = 0;
-    CHECK(witness(&p, &g, &s, &in, W_HIND1_EXTEND) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND1_EXTEND) == CONTROL_INACTIVE);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.hind1_extended, 0);
 
@@ -717,25 +678,25 @@ static void test_hind1_extend(void)
     s.phase[LIMB_FORE2] = PHASE_SWING;
     in.contact[LIMB_FORE2] = 0;
     in.limb_angle[LIMB_HIND1] = p.hind1_extend_angle - 0.01;
-    CHECK_NEAR(witness(&p, &g, &s, &in, W_HIND1_EXTEND), -0.01, 1e-12);
+    CHECK_CLOSE(witness(&p, &g, &s, &in, W_HIND1_EXTEND), -0.01, 1e-12);
     CHECK_INT(control_update(&p, &g, &s, &in), 0);
     CHECK_INT(s.hind1_extended, 0);
 
     /* Airborne and at the angle: extends. */
     in.limb_angle[LIMB_HIND1] = p.hind1_extend_angle;
-    CHECK(witness(&p, &g, &s, &in, W_HIND1_EXTEND) >= 0.0);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND1_EXTEND) >= 0.0);
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_INT(s.hind1_extended, 1);
-    CHECK(witness(&p, &g, &s, &in, W_HIND1_EXTEND) == CONTROL_INACTIVE);
+    CHECK_TRUE(witness(&p, &g, &s, &in, W_HIND1_EXTEND) == CONTROL_INACTIVE);
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* Commands follow: not extended -> shortened, extended -> lengthened. */
     horse_commands c;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK(c.leg_force[LIMB_HIND1] > 0.0); /* 0.6 m < long length: pushed longer */
+    CHECK_TRUE(c.leg_force[LIMB_HIND1] > 0.0); /* 0.6 m < long length: pushed longer */
     s.hind1_extended = 0;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK(c.leg_force[LIMB_HIND1] < 0.0); /* 0.6 m > short length: pulled shorter */
+    CHECK_TRUE(c.leg_force[LIMB_HIND1] < 0.0); /* 0.6 m > short length: pulled shorter */
 }
 
 static void test_foot_velocity_law(void)
@@ -747,27 +708,27 @@ static void test_foot_velocity_law(void)
 
     /* Hind: target above the forward speed -> retracting torque (thrust). */
     double th = control_foot_velocity_torque(79.4, 5.456, l, rate, lim);
-    CHECK(th < 0.0);
-    CHECK_NEAR(th, 79.4 * (5.2 - 5.456), TOL);
+    CHECK_TRUE(th < 0.0);
+    CHECK_CLOSE(th, 79.4 * (5.2 - 5.456), TOL);
 
     /* Fore: target below the forward speed -> protracting torque (brake). */
     double tf = control_foot_velocity_torque(600.0, 4.536, l, rate, lim);
-    CHECK(tf > 0.0);
-    CHECK_NEAR(tf, 600.0 * (5.2 - 4.536), TOL);
+    CHECK_TRUE(tf > 0.0);
+    CHECK_CLOSE(tf, 600.0 * (5.2 - 4.536), TOL);
 
     /* Exactly on target: no torque. */
-    CHECK_NEAR(control_foot_velocity_torque(600.0, 5.2, l, rate, lim), 0.0, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(600.0, 5.2, l, rate, lim), 0.0, TOL);
 
     /* At rest, the law retracts hard, clipped. */
-    CHECK_NEAR(control_foot_velocity_torque(79.4, 5.456, l, 0.0, lim), -79.4 * 5.456, TOL);
-    CHECK_NEAR(control_foot_velocity_torque(600.0, 4.536, l, 0.0, lim), -lim, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(79.4, 5.456, l, 0.0, lim), -79.4 * 5.456, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(600.0, 4.536, l, 0.0, lim), -lim, TOL);
     /* Retracting far too fast: braking, clipped. */
-    CHECK_NEAR(control_foot_velocity_torque(600.0, 4.536, l, -20.0, lim), +lim, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(600.0, 4.536, l, -20.0, lim), +lim, TOL);
     /* Just inside the clip is not clipped. */
-    CHECK_NEAR(control_foot_velocity_torque(100.0, 0.0, 1.0, -4.0, lim), 400.0, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(100.0, 0.0, 1.0, -4.0, lim), 400.0, TOL);
     /* Linear in the error, scaled by the leg length. */
-    CHECK_NEAR(control_foot_velocity_torque(10.0, 0.0, 0.5, -2.0, lim), 10.0, TOL);
-    CHECK_NEAR(control_foot_velocity_torque(10.0, 0.0, 1.0, -2.0, lim), 20.0, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(10.0, 0.0, 0.5, -2.0, lim), 10.0, TOL);
+    CHECK_CLOSE(control_foot_velocity_torque(10.0, 0.0, 1.0, -2.0, lim), 20.0, TOL);
 }
 
 static void test_commands_swing_retract_hold(void)
@@ -789,29 +750,29 @@ static void test_commands_swing_retract_hold(void)
     control_commands(&p, &g, &s, &in, &c);
 
     /* Swing PD to the aerial angle. */
-    CHECK_NEAR(c.hip_torque[LIMB_HIND1], -1612.0 * (0.4 - 0.229) - 69.6 * 1.0, TOL);
-    CHECK(c.hip_torque[LIMB_HIND1] < 0.0); /* ahead of target: pulled back */
-    CHECK_NEAR(c.hip_torque[LIMB_HIND2], +451.0, TOL); /* 1.02 rad behind: clipped */
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND1], -1612.0 * (0.4 - 0.229) - 69.6 * 1.0, TOL);
+    CHECK_TRUE(c.hip_torque[LIMB_HIND1] < 0.0); /* ahead of target: pulled back */
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND2], +451.0, TOL); /* 1.02 rad behind: clipped */
     /* Swing leg: clearance servo to the short length. */
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 5000.0 * (0.48 - 0.6) - 150.0 * 0.2, TOL);
-    CHECK_NEAR(c.leg_force[LIMB_HIND2], 5000.0 * (0.48 - 0.5) - 150.0 * -0.1, TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 5000.0 * (0.48 - 0.6) - 150.0 * 0.2, TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND2], 5000.0 * (0.48 - 0.5) - 150.0 * -0.1, TOL);
 
     /* Retract: eq. 2 with the fore gains; leg stiffened and long. */
-    CHECK_NEAR(c.hip_torque[LIMB_FORE1],
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE1],
                control_foot_velocity_torque(600.0, 4.536, 0.7, -7.0, 451.0), TOL);
-    CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (0.7 * 7.0 - 4.536), TOL); /* inside the clip */
-    CHECK_NEAR(c.leg_force[LIMB_FORE1], 20000.0 * (0.75 - 0.7) - 300.0 * 0.3, TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE1], 600.0 * (0.7 * 7.0 - 4.536), TOL); /* inside the clip */
+    CHECK_CLOSE(c.leg_force[LIMB_FORE1], 20000.0 * (0.75 - 0.7) - 300.0 * 0.3, TOL);
 
     /* Hold: swing PD toward the stop angle; leg land servo. */
-    CHECK_NEAR(c.hip_torque[LIMB_FORE2], -1612.0 * (-0.3 - -0.35) - 69.6 * 0.5, TOL);
-    CHECK_NEAR(c.leg_force[LIMB_FORE2], 20000.0 * (0.75 - 0.74) - 300.0 * -0.2, TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE2], -1612.0 * (-0.3 - -0.35) - 69.6 * 0.5, TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_FORE2], 20000.0 * (0.75 - 0.74) - 300.0 * -0.2, TOL);
 
     /* Retract on a hind limb uses the hind gains. */
     s = hand_state(&p, PHASE_RETRACT, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     in.limb_rate[LIMB_HIND1] = -8.0; /* V_tang 4.8 m/s: inside the clip with either gain set */
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.hip_torque[LIMB_HIND1], 79.4 * (0.6 * 8.0 - 5.456), TOL);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 20000.0 * (0.75 - 0.6) - 300.0 * 0.2, TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND1], 79.4 * (0.6 * 8.0 - 5.456), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 20000.0 * (0.75 - 0.6) - 300.0 * 0.2, TOL);
 }
 
 /* A limb's retraction offset (a departure; 0 in the paper) raises its own eq. 2
@@ -832,10 +793,10 @@ static void test_retract_offsets(void)
     }
     horse_commands c;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.hip_torque[LIMB_HIND1], 79.4 * (5.6 - (5.456 + 0.3)), TOL);
-    CHECK_NEAR(c.hip_torque[LIMB_HIND2], 79.4 * (5.6 - 5.456), TOL);
-    CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (5.6 - (4.536 + 1.2)), TOL);
-    CHECK_NEAR(c.hip_torque[LIMB_FORE2], 600.0 * (5.6 - (4.536 + 0.4)), TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND1], 79.4 * (5.6 - (5.456 + 0.3)), TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND2], 79.4 * (5.6 - 5.456), TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE1], 600.0 * (5.6 - (4.536 + 1.2)), TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE2], 600.0 * (5.6 - (4.536 + 0.4)), TOL);
 
     s = hand_state(&p, PHASE_STANCE, PHASE_STANCE, PHASE_STANCE, PHASE_STANCE);
     for (int i = 0; i < LIMB_COUNT; i++) {
@@ -843,8 +804,8 @@ static void test_retract_offsets(void)
         in.limb_rate[i] = -7.0; /* V_tang 4.9 m/s */
     }
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.hip_torque[LIMB_HIND1], 79.4 * (4.9 - 5.456), TOL);
-    CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (4.9 - 4.536), TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND1], 79.4 * (4.9 - 5.456), TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE1], 600.0 * (4.9 - 4.536), TOL);
 }
 
 /* hind1_long_length (a departure; 0: leg_long_length) is hind1's landing length
@@ -861,20 +822,20 @@ static void test_hind1_landing_length(void)
         in.leg_length[i] = 0.7;
     horse_commands c;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 20000.0 * (0.73 - 0.7), TOL);
-    CHECK_NEAR(c.leg_force[LIMB_HIND2], 20000.0 * (0.75 - 0.7), TOL);
-    CHECK_NEAR(c.leg_force[LIMB_FORE1], 20000.0 * (0.75 - 0.7), TOL);
-    CHECK_NEAR(c.leg_force[LIMB_FORE2], 20000.0 * (0.75 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 20000.0 * (0.73 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND2], 20000.0 * (0.75 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_FORE1], 20000.0 * (0.75 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_FORE2], 20000.0 * (0.75 - 0.7), TOL);
     s = hand_state(&p, PHASE_HOLD, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 20000.0 * (0.73 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 20000.0 * (0.73 - 0.7), TOL);
     s = hand_state(&p, PHASE_SWING, PHASE_SWING, PHASE_SWING, PHASE_SWING);
     s.hind1_extended = 1;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 5000.0 * (0.73 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 5000.0 * (0.73 - 0.7), TOL);
     p.hind1_long_length = 0.0;     /* off: leg_long_length */
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 5000.0 * (0.75 - 0.7), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 5000.0 * (0.75 - 0.7), TOL);
 }
 
 static void test_commands_stance(void)
@@ -893,32 +854,32 @@ static void test_commands_stance(void)
 
     /* Eq. 2: hips thrust (hind target 5.456 > 5.2 m/s), shoulders brake
      * (fore target 4.536 < 5.2 m/s). */
-    CHECK(c.hip_torque[LIMB_HIND1] < 0.0);
-    CHECK_NEAR(c.hip_torque[LIMB_HIND1], 79.4 * (5.2 - 5.456), 1e-6);
-    CHECK(c.hip_torque[LIMB_FORE1] > 0.0);
-    CHECK_NEAR(c.hip_torque[LIMB_FORE1], 600.0 * (5.2 - 4.536), 1e-6);
+    CHECK_TRUE(c.hip_torque[LIMB_HIND1] < 0.0);
+    CHECK_CLOSE(c.hip_torque[LIMB_HIND1], 79.4 * (5.2 - 5.456), 1e-6);
+    CHECK_TRUE(c.hip_torque[LIMB_FORE1] > 0.0);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE1], 600.0 * (5.2 - 4.536), 1e-6);
     /* The clip holds in stance too. */
     in.limb_rate[LIMB_FORE1] = 0.0;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.hip_torque[LIMB_FORE1], -451.0, TOL);
+    CHECK_CLOSE(c.hip_torque[LIMB_FORE1], -451.0, TOL);
     in.limb_rate[LIMB_FORE1] = -5.2 / 0.72;
 
     /* Ideal linear spring along the leg, no damping: compressed -> pushes. */
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 9100.0 * (0.75 - 0.70), TOL);
-    CHECK_NEAR(c.leg_force[LIMB_FORE1], 18000.0 * (0.75 - 0.72), TOL);
-    CHECK(c.leg_force[LIMB_HIND1] > 0.0);
-    CHECK(c.leg_force[LIMB_FORE1] > 0.0);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 9100.0 * (0.75 - 0.70), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_FORE1], 18000.0 * (0.75 - 0.72), TOL);
+    CHECK_TRUE(c.leg_force[LIMB_HIND1] > 0.0);
+    CHECK_TRUE(c.leg_force[LIMB_FORE1] > 0.0);
     in.leg_length[LIMB_FORE1] = 0.76; /* stretched past rest: pulls */
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_FORE1], 18000.0 * (0.75 - 0.76), TOL);
-    CHECK(c.leg_force[LIMB_FORE1] < 0.0);
+    CHECK_CLOSE(c.leg_force[LIMB_FORE1], 18000.0 * (0.75 - 0.76), TOL);
+    CHECK_TRUE(c.leg_force[LIMB_FORE1] < 0.0);
 
     /* The spring acts for the debounce too (t_off set, still STANCE). */
     s.t_off[LIMB_HIND1] = 0.999;
     in.contact[LIMB_HIND1] = 0;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.leg_force[LIMB_HIND1], 9100.0 * (0.75 - 0.70), TOL);
+    CHECK_CLOSE(c.leg_force[LIMB_HIND1], 9100.0 * (0.75 - 0.70), TOL);
 }
 
 static void test_back_neck(void)
@@ -937,39 +898,39 @@ static void test_back_neck(void)
     /* Airborne: both PD. */
     horse_control_state s = hand_state(&p, PHASE_SWING, PHASE_RETRACT, PHASE_HOLD, PHASE_SWING);
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.back_torque, back_pd, TOL);
-    CHECK_NEAR(c.neck_torque, neck_pd, TOL);
-    CHECK(c.back_torque < 0.0); /* back above target: pushed down */
-    CHECK(c.neck_torque > 0.0); /* head below target: lifted */
+    CHECK_CLOSE(c.back_torque, back_pd, TOL);
+    CHECK_CLOSE(c.neck_torque, neck_pd, TOL);
+    CHECK_TRUE(c.back_torque < 0.0); /* back above target: pushed down */
+    CHECK_TRUE(c.neck_torque > 0.0); /* head below target: lifted */
 
     /* A hind limb in stance: back spring (rate ignored), neck still PD. */
     s = hand_state(&p, PHASE_SWING, PHASE_STANCE, PHASE_SWING, PHASE_SWING);
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.back_torque, back_spring, TOL);
-    CHECK_NEAR(c.neck_torque, neck_pd, TOL);
+    CHECK_CLOSE(c.back_torque, back_spring, TOL);
+    CHECK_CLOSE(c.neck_torque, neck_pd, TOL);
     CHECK_INT(control_pair_in_stance(&s, 0), 1);
     CHECK_INT(control_pair_in_stance(&s, 1), 0);
 
     /* A fore limb in stance: neck spring, back PD. */
     s = hand_state(&p, PHASE_SWING, PHASE_SWING, PHASE_SWING, PHASE_STANCE);
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.back_torque, back_pd, TOL);
-    CHECK_NEAR(c.neck_torque, neck_spring, TOL);
+    CHECK_CLOSE(c.back_torque, back_pd, TOL);
+    CHECK_CLOSE(c.neck_torque, neck_spring, TOL);
     CHECK_INT(control_pair_in_stance(&s, 0), 0);
     CHECK_INT(control_pair_in_stance(&s, 1), 1);
 
     /* Both. */
     s = hand_state(&p, PHASE_STANCE, PHASE_STANCE, PHASE_STANCE, PHASE_SWING);
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.back_torque, back_spring, TOL);
-    CHECK_NEAR(c.neck_torque, neck_spring, TOL);
+    CHECK_CLOSE(c.back_torque, back_spring, TOL);
+    CHECK_CLOSE(c.neck_torque, neck_spring, TOL);
 
     /* Raw contact alone does not switch: the phase does. */
     s = hand_state(&p, PHASE_RETRACT, PHASE_SWING, PHASE_RETRACT, PHASE_SWING);
     in.contact[LIMB_HIND1] = in.contact[LIMB_FORE1] = 1;
     control_commands(&p, &g, &s, &in, &c);
-    CHECK_NEAR(c.back_torque, back_pd, TOL);
-    CHECK_NEAR(c.neck_torque, neck_pd, TOL);
+    CHECK_CLOSE(c.back_torque, back_pd, TOL);
+    CHECK_CLOSE(c.neck_torque, neck_pd, TOL);
 }
 
 /* One stride driven by hand through every transition, in the gallop's order:
@@ -1080,14 +1041,14 @@ static void test_stride_sequence(void)
     CHECK_SETTLED(&p, &g, &s, &in);
 
     /* Bookkeeping of the stride: retraction order and times. */
-    CHECK(s.t_retract[LIMB_HIND1] == 0.03);
-    CHECK(s.t_retract[LIMB_HIND2] == 0.06);
-    CHECK(s.t_retract[LIMB_FORE1] == t_fore1);
-    CHECK(s.t_retract[LIMB_FORE2] == 0.15);
+    CHECK_TRUE(s.t_retract[LIMB_HIND1] == 0.03);
+    CHECK_TRUE(s.t_retract[LIMB_HIND2] == 0.06);
+    CHECK_TRUE(s.t_retract[LIMB_FORE1] == t_fore1);
+    CHECK_TRUE(s.t_retract[LIMB_FORE2] == 0.15);
     for (int i = 0; i < LIMB_COUNT; i++) CHECK_INT(s.n_retract[i], 1);
     CHECK_INT(s.hind1_clock_armed, 1);
-    CHECK_NEAR(s.hind1_clock_time, t_fore1 + 0.41, 1e-15);
-    CHECK(!s.fore1_clock_armed && !s.hind2_trigger_armed && !s.fore2_trigger_armed);
+    CHECK_CLOSE(s.hind1_clock_time, t_fore1 + 0.41, 1e-15);
+    CHECK_TRUE(!s.fore1_clock_armed && !s.hind2_trigger_armed && !s.fore2_trigger_armed);
 
     /* Next stride: hind1 retracts 0.447 s after the first. */
     in.t = t_fore1 + p.delay_fore1_to_hind1 - 0.001;
@@ -1096,7 +1057,7 @@ static void test_stride_sequence(void)
     CHECK_INT(control_update(&p, &g, &s, &in), 1);
     CHECK_PHASES(&s, RE, SW, SW, SW);
     CHECK_INT(s.n_retract[LIMB_HIND1], 2);
-    CHECK_NEAR(s.t_retract[LIMB_HIND1] - 0.03, 0.447, 1e-12);
+    CHECK_CLOSE(s.t_retract[LIMB_HIND1] - 0.03, 0.447, 1e-12);
 }
 
 /* The state is plain data: a copy evolves exactly like the original. */
@@ -1115,11 +1076,11 @@ static void test_snapshot(void)
     int na = control_update(&p, &g, &a, &in);
     int nb = control_update(&p, &g, &b, &in);
     CHECK_INT(na, nb);
-    CHECK(memcmp(&a, &b, sizeof a) == 0);
+    CHECK_TRUE(memcmp(&a, &b, sizeof a) == 0);
     horse_commands ca, cb;
     control_commands(&p, &g, &a, &in, &ca);
     control_commands(&p, &g, &b, &in, &cb);
-    CHECK(memcmp(&ca, &cb, sizeof ca) == 0);
+    CHECK_TRUE(memcmp(&ca, &cb, sizeof ca) == 0);
 }
 
 int main(void)
@@ -1142,6 +1103,5 @@ int main(void)
     test_back_neck();
     test_stride_sequence();
     test_snapshot();
-    printf("%d passed, %d failed\n", n_passed, n_failed);
-    return n_failed ? 1 : 0;
+    return check_summary();
 }
