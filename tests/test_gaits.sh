@@ -32,10 +32,7 @@ if [ "${#speeds[@]}" -eq 0 ]; then
     echo "test_gaits.sh: no speeds given" >&2
     exit 2
 fi
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -83,7 +80,6 @@ for b in bad:
     print("FAILED: %s m/s: %s" % (sys.argv[3], b))
 sys.exit(1 if bad else 0)
 EOF
-    then pass; else failed=$((failed + 1)); fi
+    then pass; else fail "(the lines above)"; fi
 done
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

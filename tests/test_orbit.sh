@@ -44,10 +44,7 @@ if [ "${#speeds[@]}" -eq 0 ]; then
     echo "test_orbit.sh: no speeds given" >&2
     exit 2
 fi
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d)
 soft_pid=""
 trap '[ -z "$soft_pid" ] || kill "$soft_pid" 2>/dev/null; rm -rf "$tmp"' EXIT
@@ -70,7 +67,7 @@ if not mu + tol < 1:
           "stable by the record" % (sys.argv[2], mu, tol))
     sys.exit(1)
 EOF
-        then pass; else failed=$((failed + 1)); fi
+        then pass; else fail "(the lines above)"; fi
     done
 fi
 
@@ -120,7 +117,7 @@ for u in "${speeds[@]}"; do
     "$horse" orbit "$gait" --json --write-start "$start" > "$tmp/orbit.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: horse orbit exit $status"; continue; fi
-    python3 - "$tmp/orbit.json" "$u" "$reference" <<'EOF' && pass || failed=$((failed + 1))
+    python3 - "$tmp/orbit.json" "$u" "$reference" <<'EOF' && pass || fail "(the lines above)"
 import csv, json, math, sys
 o = json.load(open(sys.argv[1]))
 u = sys.argv[2]
@@ -159,7 +156,7 @@ EOF
     "$horse" orbit "$start" --follow 5 --json > "$tmp/follow.json"
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow from the start file, exit $status"; continue; fi
-    python3 - "$tmp/follow.json" "$u" <<'EOF' && pass || failed=$((failed + 1))
+    python3 - "$tmp/follow.json" "$u" <<'EOF' && pass || fail "(the lines above)"
 import json, sys
 f = json.load(open(sys.argv[1]))
 u = sys.argv[2]
@@ -179,7 +176,7 @@ EOF
     status=$?
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow from a disturbed start, exit $status"; continue; fi
     decay_check "$tmp/decay.json" "$tmp/orbit.json" \
-        "a 0.002 rad/s pitch-rate disturbance (cycles 10-40)" && pass || failed=$((failed + 1))
+        "a 0.002 rad/s pitch-rate disturbance (cycles 10-40)" && pass || fail "(the lines above)"
     # (f) Fig. 7 on the cycle: the stiff ground's cycle state with the soft ground under
     # it (the section is in the air, so this is the paper's cut) approaches the soft
     # ground's cycle at that cycle's dominant multiplier. The soft cycle at the
@@ -195,7 +192,6 @@ EOF
     if [ "$status" -eq 0 ]; then pass; else fail "$u m/s: --follow after the cut, exit $status"; continue; fi
     decay_check "$tmp/cut.json" "$tmp/soft.json" \
         "the Fig. 7 cut (964 -> 698 kN/m) made on the cycle (cycles 1-40)" \
-        && pass || failed=$((failed + 1))
+        && pass || fail "(the lines above)"
 done
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report
