@@ -169,6 +169,17 @@ continuation-crossings: all
 	HORSE=$(BUILD)/horse OUT=experiments/continuation/gallop-crossings.csv \
 	    bash experiments/scripts/crossing_scan.sh $(CONTINUATION_CROSSINGS_U)
 
+# The branch points continuation-verify could not verify, and the speeds around point 18,
+# estimated again after settling onto the cycle (horse scan at the family's own k_neck,
+# experiments/scripts/settle_scan.sh; about 80 s of one core an item; resumable), into
+# experiments/continuation/gallop-branch-settled.csv, which fig_continuation draws.
+CONTINUATION_SETTLE ?= point-18 point-23 point-24 point-25 point-26 point-27 point-28 point-29 \
+                       point-30 u-6.54 u-6.56 u-6.58 u-6.60 u-6.62 u-6.64 u-6.66 u-6.68 u-6.70
+.PHONY: continuation-settle
+continuation-settle: all
+	HORSE=$(BUILD)/horse BRANCH=$(CONTINUATION_BRANCH) \
+	    bash experiments/scripts/settle_scan.sh $(CONTINUATION_SETTLE)
+
 # Where in (speed, stance neck spring) the period-1 gallop is stable (docs/orbit.md, "The
 # stability map"): for each column, a speed of the paper-valued family (its cycle from
 # horse gait --unverified) or a gait of a table, horse scan moves controller.k_neck over

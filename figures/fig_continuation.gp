@@ -12,7 +12,9 @@ figdir = system("dirname '".ARG0."'")
 load figdir.'/common.gp'
 if (!exists("branch")) branch = 'experiments/continuation/gallop-branch.csv'
 if (!exists("verified")) verified = 'experiments/continuation/gallop-branch-verified.csv'
+if (!exists("settled")) settled = 'experiments/continuation/gallop-branch-settled.csv'
 have_verified = system("test -f '".verified."' && echo 1 || echo 0") + 0
+have_settled = system("test -f '".settled."' && echo 1 || echo 0") + 0
 # Its tolerance, from its settings line.
 tol = have_verified ? system("sed -n 's/^# settings:.*tolerance \\([0-9.e+-]*\\);.*/\\1/p' '".verified."'") : ''
 name = 'fig_continuation'
@@ -44,7 +46,7 @@ do for [fmt in 'pdf png'] {
     set key top right reverse Left box lc rgb '#cccccc' samplen 1.5 width -4 font ''
     set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.02 left
     if (have_verified) {
-        set label 91 sprintf('{/*0.75 (c) red: verified, fitted to simulated strides after two disturbances (agreeing within %s, in kind); grey: FD, 4 settings (bars), 1 a point (line).}', tol) at screen 0.01, screen 0.065 left
+        set label 91 sprintf('{/*0.75 (c) red: verified, fitted to simulated strides after two disturbances (agreeing within %s, in kind); grey: FD, 4 settings (bars), 1 a point (line)%s.}', tol, have_settled ? '; blue: settled onto the cycle first, then fitted (horse scan)' : '') at screen 0.01, screen 0.065 left
     } else {
         set label 91 '{/*0.75 (c): not verified: one FD Jacobian a point (step 1e-5, accuracy 1e-8); make continuation-verify checks points.}' at screen 0.01, screen 0.065 left
     }
@@ -76,11 +78,20 @@ do for [fmt in 'pdf png'] {
          branch using 'mean_speed_m_per_s':(abs($7)) with lines lc rgb '#ef8a62' dt (2,2) title '|Re| of the leading one'
     } else {
     set key bottom left width -2 font keyfont
-    plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
-         branch using 'mean_speed_m_per_s':'max_modulus' with lines lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
-         verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
-         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
-         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree'
+    if (have_settled) {
+        plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+             branch using 'mean_speed_m_per_s':'max_modulus' with lines lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
+             verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
+             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
+             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree', \
+             settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with points pt 9 ps 1.1 lc rgb '#2166ac' title 'settled on the cycle first (horse scan)'
+    } else {
+        plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+             branch using 'mean_speed_m_per_s':'max_modulus' with lines lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
+             verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
+             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
+             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree'
+    }
     }
     unset label 1
     unset multiplot

@@ -251,9 +251,11 @@ add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $G
 BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
 # Its checked points (make continuation-verify), drawn apart when the file exists.
 VERIFIED=${VERIFIED:-experiments/continuation/gallop-branch-verified.csv}
+# Points estimated again after settling onto the cycle (make continuation-settle).
+SETTLED=${SETTLED:-experiments/continuation/gallop-branch-settled.csv}
 if [ -f "$BRANCH" ]; then
-    add_job "fig continuation" "$OUT/fig_continuation.png" "figures/fig_continuation.gp $GP_COMMON $BRANCH$([ -f "$VERIFIED" ] && echo " $VERIFIED")" \
-        "gnuplot -e \"out='$OUT'; branch='$BRANCH'; verified='$VERIFIED'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation.pdf"
+    add_job "fig continuation" "$OUT/fig_continuation.png" "figures/fig_continuation.gp $GP_COMMON $BRANCH$([ -f "$VERIFIED" ] && echo " $VERIFIED")$([ -f "$SETTLED" ] && echo " $SETTLED")" \
+        "gnuplot -e \"out='$OUT'; branch='$BRANCH'; verified='$VERIFIED'; settled='$SETTLED'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation.pdf"
 else
     echo "figures: note: $BRANCH does not exist (make continuation): no fig_continuation" >&2
 fi

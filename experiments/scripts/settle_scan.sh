@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# make continuation-settle: the leading multiplier of the paper-valued family's cycle at
+# single speeds, estimated the way horse scan does it (docs/orbit.md, "The stability
+# map"): from the branch's cycle at U (horse gait --unverified), three fixed-point steps
+# of the mode fit onto the cycle, then two estimates from disturbances of 1e-5, 16
+# strides at 1e-10 each. Used for the branch points continuation-verify could not verify
+# and for speeds between them. Each item is a job of experiments/scripts/jobs.sh.
+#
+#   HORSE=build/horse BRANCH=B.csv OUT=S.csv bash experiments/scripts/settle_scan.sh ITEM...
+#
+# ITEM: point-K (branch point K, at its U) or u-U (a nominal speed U, m/s). OUT: one row an
+# item (item, the mean speed of the branch's cycle there, interpolated linearly between
+# its points, then horse scan's columns). Resumable: an item whose result
+# (OUT.points/ITEM.csv) exists is not run again.
+set -uo pipefail
+cd "$(dirname "$0")/../.." || exit 1
+HORSE=${HORSE:-build/horse}
+BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
+OUT=${OUT:-experiments/continuation/gallop-branch-settled.csv}
+JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
+die() { echo "continuation-settle: $*" >&2; exit 1; }
+[ $# -ge 1 ] || die "usage: settle_scan.sh point-K|u-U..."
+[ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
+[ -f "$BRANCH" ] || die "no branch $BRANCH (make continuation)"
+dir=${OUT%.csv}.points
+mkdir -p "$dir/logs" || die "cannot create $dir"
+list=$dir/settle.jobs.$$
+: >"$list"
+for item in "$@"; do
+    case "$item" in
+    point-*)
+        k=${item#point-}
+        [[ "$k" =~ ^[0-9]+$ ]] || die "$item: not a point number"
+        u=$(awk -F, -v k="$k" '/^#/ { next } !h { h = 1; next } $1 == k { print $2 }' "$BRANCH")
+        [ -n "$u" ] || die "$BRANCH has no point $k" ;;
+    u-*)
+        u=${item#u-}
+        [[ "$u" =~ ^[0-9]+(\.[0-9]+)?$ ]] || die "$item: not a speed" ;;
+    *) die "$item is neither point-K nor u-U" ;;
+    esac
+    [ -f "$dir/$item.csv" ] && continue
+    printf '%s\t%s\t%s\n' "$item" "$dir/$item.csv" \
+        "$HORSE gait --speed $u --unverified --out $dir/$item.ini >/dev/null && $HORSE scan $dir/$item.ini --vary controller.k_neck --min 1000 --max 1000 --step 100 --out $dir/$item.csv && rm -f $dir/$item.ini" >>"$list"
+done
+bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
+rc=$?
+rm -f "$list"
+tmp=$OUT.tmp.$$
+{
+    echo "# written by: experiments/scripts/settle_scan.sh (BRANCH=$BRANCH), from $dir/ITEM.csv"
+    echo "# each item: horse gait --speed U --unverified, then horse scan --vary controller.k_neck --min 1000 --max 1000 --step 100 (docs/orbit.md, \"The stability map\")"
+    first=1
+    for f in "$dir"/*.csv; do
+        [ -f "$f" ] || continue
+        item=$(basename "$f" .csv)
+        if [ $first = 1 ]; then grep -v '^#' "$f" | head -n1 | sed 's/^point,/item,scan_point,/'; first=0; fi
+        grep -v '^#' "$f" | tail -n +2 | sed "s/^/$item,/"
+    done | awk -F, -v branch="$BRANCH" '
+        BEGIN { while ((getline l < branch) > 0) { if (l ~ /^#/) continue; split(l, f, ",")
+                    if (!h++) continue; n++; bu[n] = f[2]; bm[n] = f[3] } }
+        function mean(u,   k) { for (k = 1; k < n; k++) if (bu[k] <= u && u <= bu[k + 1])
+                                     return bm[k] + (u - bu[k]) / (bu[k + 1] - bu[k]) * (bm[k + 1] - bm[k])
+                                 return "nan" }
+        NR == 1 { sub(/^item,/, "item,mean_speed_m_per_s,"); print; next }
+        { i = index($0, ","); print substr($0, 1, i) sprintf("%.6f", mean($3)) "," substr($0, i + 1) | "sort -t, -k4,4n" }'
+} >"$tmp" && mv "$tmp" "$OUT" || { rm -f "$tmp"; die "cannot write $OUT"; }
+echo "continuation-settle: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) items"
+exit $rc
