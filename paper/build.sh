@@ -151,7 +151,24 @@ mkdir -p "$B"
         END { printf "\\newcommand{\\GridCrossings}{%s}\n", x ? x : "not computed" }' "$cf"
 } >"$B/gaits.tex.tmp"
 mv "$B/gaits.tex.tmp" "$B/gaits.tex"
-# The stability maps' tables (make stability-map): one row a speed.
+# The stability maps' tables (make stability-map): one row a speed; and their numbers.
+mp=experiments/continuation/stability-map-paper.csv ms=experiments/continuation/stability-map-soft-neck.csv
+{
+    echo "% written by paper/build.sh from the stability maps; do not edit"
+    for f in "$mp:MapPaperColumns" "$ms:MapSoftColumns"; do
+        awk -F, -v name="${f##*:}" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+            !($c["speed_m_per_s"] in seen) { seen[$c["speed_m_per_s"]] = 1; l = l (l ? ", " : "") sprintf("%.1f", $c["speed_m_per_s"]) }
+            END { printf "\\newcommand{\\%s}{%s}\n", name, l ? l : "none (make stability-map)" }' "${f%%:*}" 2>/dev/null ||
+            echo "\\newcommand{\\${f##*:}}{none (make stability-map)}"
+    done
+    # The upper complex-pair (NS) boundary of the paper-valued family at 6.0 and 7.2 m/s.
+    for u in 6.0:MapNSSix 7.2:MapNSSevenTwo; do
+        awk -F, -v u="${u%%:*}" -v name="${u##*:}" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+            $c["speed_m_per_s"] == u && $c["type"] == "Neimark-Sacker" && $c["value_stable"] < $c["value_not"] { v = $c["value_mid"] }
+            END { printf "\\newcommand{\\%s}{%s}\n", name, v != "" ? v "\\,N\\,m/rad" : "(not mapped)" }' "${mp%.csv}-boundary.csv" 2>/dev/null ||
+            echo "\\newcommand{\\${u##*:}}{(not mapped)}"
+    done
+} >"$B/map.tex.tmp" && mv "$B/map.tex.tmp" "$B/map.tex"
 for m in paper:1000 soft-neck:500; do
     f=experiments/continuation/stability-map-${m%%:*}.csv
     if [ -f "$f" ] && [ -f "${f%.csv}-boundary.csv" ]; then
