@@ -18,7 +18,7 @@ awk -F, -v K="$3" '
     f == 2 { col = $c["column"]
              if (!(col in seen)) { seen[col] = 1; order[++nc] = col; speed[col] = $c["speed_m_per_s"] }
              k = ++nv[col]; val[col, k] = $c["value"]; ver[col, k] = $c["verdict"]
-             if ($c["value"] == K && $c["bisected"] == 0) mod[col] = $c["max_modulus_a"] " (" ver[col, k] ")" }
+             if ($c["value"] == K && $c["bisected"] == 0) mod[col] = ver[col, k] ~ /^(fell|failed)$/ ? ver[col, k] : sprintf("%.3f (%s)", $c["max_modulus_a"], ver[col, k]) }
     function short(t) { return t == "Neimark-Sacker" ? "NS" : t == "flip" ? "flip" : t == "fold" ? "fold" : t == "falls" ? "falls" : t == "footfalls" ? "footfalls" : t }
     END {
         for (j = 1; j <= nc; j++) {
