@@ -188,9 +188,10 @@ continuation-settle: all
 # experiments/scripts/stability_map.sh: JOBS at a time, HORSE_JOBS_ON spreads them;
 # resumable). Into experiments/continuation/stability-map-{paper,soft-neck}.csv and their
 # -boundary.csv, which make figures draws (fig_stability_map).
-STABILITY_MAP_PAPER ?= 5.2 5.4 5.6 5.8 6.0 6.2 6.4 6.6 6.8 7.0 7.2 experiments/gaits/gallop-5.0.ini \
-                       experiments/gaits/gallop-7.4.ini experiments/gaits/gallop-7.6.ini
-STABILITY_MAP_SOFT ?= $(sort $(wildcard experiments/gaits/soft-neck/gallop-*.ini))
+# The committed maps hold these columns; add speeds (or gait files) to map more.
+STABILITY_MAP_PAPER ?= 5.2 6.0 6.2 6.4 6.6 6.8 7.0 7.2 experiments/gaits/gallop-7.4.ini \
+                       experiments/gaits/gallop-7.6.ini
+STABILITY_MAP_SOFT ?= $(foreach u,5.2 6.0 6.4 6.8 7.2 7.6 7.8,experiments/gaits/soft-neck/gallop-$(u).ini)
 .PHONY: stability-map
 stability-map: all
 	HORSE=$(BUILD)/horse OUT=experiments/continuation/stability-map-paper.csv \

@@ -23,7 +23,7 @@ die() { echo "stability-map: $*" >&2; exit 1; }
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 dir=${OUT%.csv}.points
 mkdir -p "$dir/logs" || die "cannot create $dir"
-list=$dir/map.jobs
+list=$dir/map.jobs.$$     # per run: two runs on one map must not share it
 : >"$list"
 for c in "$@"; do
     case "$c" in
