@@ -184,7 +184,7 @@ continuation-settle: all
 # stability map"): for each column, a speed of the paper-valued family (its cycle from
 # horse gait --unverified) or a gait of a table, horse scan moves controller.k_neck over
 # 300-1200 N m/rad (steps of 100, boundaries bisected to +-25) and fits the leading
-# multiplier to simulated strides twice; each column is a job (5-10 minutes of one core;
+# multiplier to simulated strides twice; each column is a job (7-17 minutes on a shared 2-core machine;
 # experiments/scripts/stability_map.sh: JOBS at a time, HORSE_JOBS_ON spreads them;
 # resumable). Into experiments/continuation/stability-map-{paper,soft-neck}.csv and their
 # -boundary.csv, which make figures draws (fig_stability_map).

@@ -39,7 +39,7 @@ for c in "$@"; do
     [ -f "$dir/$name.csv" ] && continue
     printf '%s\t%s\t%s\n' "$name" "$dir/$name.csv" "$cmd" >>"$list"
 done
-echo "stability-map: $(grep -c . "$list") of $# columns to compute, $JOBS at a time (about 5 minutes of one core each)"
+echo "stability-map: $(grep -c . "$list") of $# columns to compute, $JOBS at a time (7-17 minutes each on a shared 2-core machine)"
 bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
 rc=$?
 rm -f "$list"
