@@ -447,10 +447,4 @@ set_tests_properties(test_orbit PROPERTIES COST 330)
 set_tests_properties(test_bands PROPERTIES COST 310)
 set_tests_properties(test_gaits PROPERTIES COST 180)
 set_tests_properties(test_gaits_paper_neck PROPERTIES COST 160)
-set_tests_properties(test_gaits_friction PROPERTIES COST 70)
-# Measured in the clean-clone CI run of 2026-12-25 (36 s and 23 s): left without a
-# cost they ran last, on one core, while the other had nothing left to do.
-set_tests_properties(test_scan PROPERTIES COST 36)
-set_tests_properties(test_gait_cmd PROPERTIES COST 23)
-set_tests_properties(test_figures_cli PROPERTIES COST 20)
-set_tests_properties(test_search PROPERTIES COST 20)
+set_tests_properties(test_gaits_friction PROPERTIES COST 40)
