@@ -297,7 +297,7 @@ static int verify_sim(cont_run *b, horse_sim *sim, const branch_point *p, int j,
     stride_map_unpack(&b->ctx.map.tmpl[0], v, &start);
     stride_modes sm;
     int rc = stride_modes_estimate(sim, &start, VERIFY_SIM_SKIP, VERIFY_SIM_STRIDES,
-                                   VERIFY_SIM_TOL, VERIFY_SIM_MODES, &sm, NULL);
+                                   VERIFY_SIM_TOL, VERIFY_SIM_MODES, &sm);
     if (rc) {
         fprintf(stderr, "horse continue: --verify: point %d: the simulated estimate %c: %s\n",
                 row->point, 'a' + j, sm.err);

@@ -100,7 +100,7 @@ static int scan_value(const horse_config *base, const horse_state *start,
     disturb(cycle, s->eps, 1, &from[1]);
     for (int j = 0; j < 2 && p->verdict < 0; j++) {
         rc = stride_modes_estimate(sim, &from[j], s->skip, s->strides, SCAN_FIT_TOL,
-                                   SCAN_FIT_MODES, &p->est[j], NULL);
+                                   SCAN_FIT_MODES, &p->est[j]);
         if (rc > 100)
             break;
         if (rc) {

@@ -27,7 +27,8 @@ const char *stride_modes_kind(double re, double im)
     return re < 0 ? "real -" : "real +";
 }
 
-/* The packed touchdown states x_0..x_{k-1} (row k of x, dim entries each). */
+/* The packed touchdown states x_0..x_{k-1} (row k of x, dim entries each); *last: the
+ * state at the last of them. */
 static int sample(horse_sim *sim, const horse_state *from, int skip, int k, double *x,
                   int *dim, stride_modes *out, horse_state *last)
 {
@@ -61,31 +62,8 @@ static int sample(horse_sim *sim, const horse_state *from, int skip, int k, doub
         }
         s = e;
     }
-    if (last)
-        *last = s;
+    *last = s;
     return ANALYSIS_OK;
-}
-
-int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int strides,
-                          double rel_tol, int rank_max, stride_modes *out, horse_state *last)
-{
-    memset(out, 0, sizeof *out);
-    out->max_modulus = NAN;
-    if (strides < 2) {
-        snprintf(out->err, sizeof out->err, "needs at least 2 strides");
-        return ANALYSIS_BAD_INPUT;
-    }
-    int k = strides + 2, n = 0;
-    double *x = malloc((size_t)k * SHOOT_MAX_DIM * sizeof *x);
-    if (!x) {
-        snprintf(out->err, sizeof out->err, "out of memory");
-        return ANALYSIS_FAILED;
-    }
-    int rc = sample(sim, from, skip, k, x, &n, out, last);
-    if (rc == ANALYSIS_OK)
-        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out, NULL);
-    free(x);
-    return rc;
 }
 
 /* The leading eigenvector of the fitted map A (r x r, on the span of U's first r
@@ -126,8 +104,10 @@ static void lead_mode(int r, const double *A, const double *U, int p, int n,
         out->lead_mode[i] /= q_max;
 }
 
-int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int strides,
-                        double rel_tol, int rank_max, stride_modes *out, horse_state *cycle)
+/* Sample and fit; with cycle, also the fit's fixed point as a touchdown state (the
+ * discrete state of the last touchdown sampled). */
+static int sample_and_fit(horse_sim *sim, const horse_state *from, int skip, int strides,
+                          double rel_tol, int rank_max, stride_modes *out, horse_state *cycle)
 {
     memset(out, 0, sizeof *out);
     out->max_modulus = NAN;
@@ -145,11 +125,24 @@ int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int s
     double fixed[SHOOT_MAX_DIM];
     int rc = sample(sim, from, skip, k, x, &n, out, &last);
     if (rc == ANALYSIS_OK)
-        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out, fixed);
-    if (rc == ANALYSIS_OK)
+        rc = stride_modes_fit(x, SHOOT_MAX_DIM, k, n, rel_tol, rank_max, out,
+                              cycle ? fixed : NULL);
+    if (rc == ANALYSIS_OK && cycle)
         stride_map_unpack(&last, fixed, cycle);
     free(x);
     return rc;
+}
+
+int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int strides,
+                          double rel_tol, int rank_max, stride_modes *out)
+{
+    return sample_and_fit(sim, from, skip, strides, rel_tol, rank_max, out, NULL);
+}
+
+int stride_modes_settle(horse_sim *sim, const horse_state *from, int skip, int strides,
+                        double rel_tol, int rank_max, stride_modes *out, horse_state *cycle)
+{
+    return sample_and_fit(sim, from, skip, strides, rel_tol, rank_max, out, cycle);
 }
 
 int stride_modes_fit(const double *x, int stride, int k, int n, double rel_tol, int rank_max,

@@ -32,12 +32,12 @@ typedef struct stride_modes {
 } stride_modes;
 
 /* From `from`, skip `skip` hind1 touchdowns, then sample `strides` + 2 of them and
- * fit; *last (unless NULL): the state at the last touchdown. Singular values below rel_tol times the largest are noise (1e-6 suits
+ * fit. Singular values below rel_tol times the largest are noise (1e-6 suits
  * accuracy 1e-10 and differences of 1e-4 and more); at most rank_max
  * (<= STRIDE_MODES_MAX) modes. A status code (status.h), 3 when the horse fell;
  * the message in out->err. */
 int stride_modes_estimate(horse_sim *sim, const horse_state *from, int skip, int strides,
-                          double rel_tol, int rank_max, stride_modes *out, horse_state *last);
+                          double rel_tol, int rank_max, stride_modes *out);
 
 /* The fit alone, on k touchdown states already sampled: state j is x[j * stride
  * .. j * stride + n - 1] (packed, stride_map_pack). fixed_point (n entries, or NULL):
