@@ -18,6 +18,19 @@ contains() { # FILE TEXT DESCRIPTION
     if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $1"; fi
 }
 
+# run_horse STATUS DESCRIPTION ARGS...: "$horse" ARGS exits STATUS; its stdout and
+# stderr are kept in $run_out and $run_err (default $work/out, $work/err).
+run_horse() {
+    local want=$1 what=$2 out=${run_out:-$work/out} err=${run_err:-$work/err}
+    shift 2
+    "$horse" "$@" >"$out" 2>"$err"
+    local got=$?
+    if [ "$got" -eq "$want" ]; then pass; else
+        fail "$what: exit $got, expected $want (horse $*)"
+        sed 's/^/    stderr: /' "$err" >&2
+    fi
+}
+
 # A scratch folder under TMPDIR, removed on exit: sets $work.
 make_work() {
     work=$(mktemp -d "${TMPDIR:-/tmp}/$1.XXXXXX") || exit 1

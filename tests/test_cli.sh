@@ -13,18 +13,7 @@ trap 'rm -rf "$work"' EXIT
 . "$here/lib.sh"
 
 # run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; keeps stdout/stderr in $work/out, $work/err
-run() {
-    local want=$1 what=$2
-    shift 3
-    "$horse" "$@" >"$work/out" 2>"$work/err"
-    local got=$?
-    if [ "$got" -eq "$want" ]; then
-        pass
-    else
-        fail "$what: exit $got, expected $want (horse $*)"
-        sed 's/^/    stderr: /' "$work/err" >&2
-    fi
-}
+run() { local want=$1 what=$2; shift 3; run_horse "$want" "$what" "$@"; }
 
 
 # --- usage errors

@@ -15,16 +15,7 @@ horse=$(cd "$(dirname "$horse")" && pwd)/$(basename "$horse")
 make_work test_gait_cmd
 cd "$root" || exit 1
 
-run() { # STATUS DESCRIPTION ARGS...
-    local want=$1 what=$2
-    shift 2
-    "$horse" gait "$@" >"$work/out" 2>"$work/err"
-    local got=$?
-    if [ "$got" -eq "$want" ]; then pass; else
-        fail "$what: exit $got, expected $want (horse gait $*)"
-        sed 's/^/    stderr: /' "$work/err" >&2
-    fi
-}
+run() { local want=$1 what=$2; shift 2; run_horse "$want" "$what" gait "$@"; } # STATUS DESCRIPTION ARGS...
 
 run 0 "--help" --help
 contains "$work/out" "usage: horse gait" "--help prints the usage"

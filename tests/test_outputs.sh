@@ -22,18 +22,8 @@ cd "$work" || exit 1
 . "$here/lib.sh"
 
 # run STATUS DESCRIPTION -- ARGS...: expect exit STATUS; stdout/stderr in out, err
-run() {
-    local want=$1 what=$2
-    shift 3
-    "$horse" "$@" >out 2>err
-    local got=$?
-    if [ "$got" -eq "$want" ]; then
-        pass
-    else
-        fail "$what: exit $got, expected $want (horse $*)"
-        sed 's/^/    stderr: /' err >&2
-    fi
-}
+run_out=out run_err=err
+run() { local want=$1 what=$2; shift 3; run_horse "$want" "$what" "$@"; }
 no_temp_files() { # DIR DESCRIPTION
     if ls "$1" | grep -q '\.tmp\.'; then fail "$2: temporary file left in $1"; else pass; fi
 }

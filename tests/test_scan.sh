@@ -15,16 +15,7 @@ horse=$(cd "$(dirname "$horse")" && pwd)/$(basename "$horse")
 make_work test_scan
 cd "$root" || exit 1
 
-run() { # STATUS DESCRIPTION ARGS...
-    local want=$1 what=$2
-    shift 2
-    "$horse" scan "$@" >"$work/out" 2>"$work/err"
-    local got=$?
-    if [ "$got" -eq "$want" ]; then pass; else
-        fail "$what: exit $got, expected $want (horse scan $*)"
-        sed 's/^/    stderr: /' "$work/err" >&2
-    fi
-}
+run() { local want=$1 what=$2; shift 2; run_horse "$want" "$what" scan "$@"; } # STATUS DESCRIPTION ARGS...
 
 g=experiments/gaits/gallop-6.0.ini
 k=(--vary controller.k_neck --min 900 --max 1000 --step 100)
