@@ -15,6 +15,8 @@ if (!exists("verified")) verified = 'experiments/continuation/gallop-branch-veri
 if (!exists("settled")) settled = 'experiments/continuation/gallop-branch-settled.csv'
 have_verified = system("test -f '".verified."' && echo 1 || echo 0") + 0
 have_settled = system("test -f '".settled."' && echo 1 || echo 0") + 0
+# Without the file the same plot command reads nothing there and draws no key entry.
+settled_data = have_settled ? settled : '/dev/null'
 # Its tolerance, from its settings line.
 tol = have_verified ? system("sed -n 's/^# settings:.*tolerance \\([0-9.e+-]*\\);.*/\\1/p' '".verified."'") : ''
 name = 'fig_continuation'
@@ -78,20 +80,12 @@ do for [fmt in 'pdf png'] {
          branch using 'mean_speed_m_per_s':(abs($7)) with lines lc rgb '#ef8a62' dt (2,2) title '|Re| of the leading one'
     } else {
     set key bottom left width -2 font keyfont
-    if (have_settled) {
-        plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
-             branch using 'mean_speed_m_per_s':'max_modulus' with lines lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
-             verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
-             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
-             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree', \
-             settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with points pt 9 ps 1.1 lc rgb '#2166ac' title 'settled on the cycle first (horse scan)'
-    } else {
-        plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
-             branch using 'mean_speed_m_per_s':'max_modulus' with lines lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
-             verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
-             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
-             verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree'
-    }
+    plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+         branch using 'mean_speed_m_per_s':'max_modulus' with lines lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
+         verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
+         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
+         verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree', \
+         settled_data using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with points pt 9 ps 1.1 lc rgb '#2166ac' title (have_settled ? 'settled on the cycle first (horse scan)' : '')
     }
     unset label 1
     unset multiplot

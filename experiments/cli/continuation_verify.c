@@ -287,12 +287,8 @@ static int verify_sim(cont_run *b, horse_sim *sim, const branch_point *p, int j,
                       verify_row *row)
 {
     double v[CONT_SECTION_DIM];
-    unsigned lcg = 12345u;
-    for (int i = 0; i < CONT_SECTION_DIM; i++) {
-        lcg = lcg * 1103515245u + 12345u;
-        int sign = j == 0 ? (i % 2 ? -1 : 1) : ((lcg >> 16) & 1 ? -1 : 1);
-        v[i] = p->x0[i] + sign * (j == 0 ? VERIFY_SIM_EPS : 10 * VERIFY_SIM_EPS);
-    }
+    memcpy(v, p->x0, sizeof v);
+    stride_map_disturb(v, CONT_SECTION_DIM, j == 0 ? VERIFY_SIM_EPS : 10 * VERIFY_SIM_EPS, j);
     horse_state start;
     stride_map_unpack(&b->ctx.map.tmpl[0], v, &start);
     stride_modes sm;

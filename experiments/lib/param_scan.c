@@ -38,19 +38,14 @@ const char *scan_verdict_name(int verdict)
     return verdict >= 0 && verdict <= SCAN_FAILED ? names[verdict] : "?";
 }
 
-/* start disturbed by eps in every packed entry: pattern 0 alternating signs, 1 signs
- * from a fixed LCG (as horse continue --verify has them). Both estimates are disturbed,
- * so that a start already on the cycle (the first value) gives the fit a signal. */
+/* start disturbed by eps in every packed entry, in sign pattern 0 or 1 (stride_map_disturb,
+ * as horse continue --verify does it). Both estimates are disturbed, so that a start
+ * already on the cycle (the first value) gives the fit a signal. */
 static void disturb(const horse_state *start, double eps, int pattern, horse_state *out)
 {
     double v[SHOOT_MAX_DIM];
     int n = stride_map_pack(start, v);
-    unsigned lcg = 12345u;
-    for (int i = 0; i < n; i++) {
-        lcg = lcg * 1103515245u + 12345u;
-        int sign = pattern == 0 ? (i % 2 ? -1 : 1) : ((lcg >> 16) & 1 ? -1 : 1);
-        v[i] += sign * eps;
-    }
+    stride_map_disturb(v, n, eps, pattern);
     stride_map_unpack(start, v, out);
 }
 

@@ -42,6 +42,16 @@ int stride_map_pack(const horse_state *s, double *v)
     return n;
 }
 
+void stride_map_disturb(double *v, int n, double eps, int pattern)
+{
+    unsigned lcg = 12345u;
+    for (int i = 0; i < n; i++) {
+        lcg = lcg * 1103515245u + 12345u;
+        int sign = pattern == 0 ? (i % 2 ? -1 : 1) : ((lcg >> 16) & 1 ? -1 : 1);
+        v[i] += sign * eps;
+    }
+}
+
 /* Shift a state to t = origin and x = 0 (every absolute time and position
  * with it). */
 void stride_map_normalize(horse_state *s, double origin)

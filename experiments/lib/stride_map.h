@@ -56,6 +56,12 @@ int stride_map_pack(const horse_state *s, double *v);
 void stride_map_unpack(const horse_state *tmpl, const double *v, horse_state *s);
 void stride_map_normalize(horse_state *s, double origin);
 
+/* Disturb each of the n packed entries of v by eps: pattern 0 with alternating signs
+ * (+ - + ...), 1 with the signs of a fixed linear congruential sequence. The two
+ * disturbances of the simulated multiplier estimates (horse continue --verify,
+ * horse scan). */
+void stride_map_disturb(double *v, int n, double eps, int pattern);
+
 /* The start of a gait file on the cycle: the packed section state x0 on m's section
  * template, at t = 0 and x = 0 (a `[state]` section). Returns the limb whose stance
  * foot is in its lift-off debounce on the section (such a start cannot be written:
