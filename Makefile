@@ -205,6 +205,20 @@ stability-map: all
 	        experiments/continuation/stability-map-$$m-boundary.csv || exit 1; \
 	done
 
+# Robustness along the paper-valued family (docs/figures.md, "Robustness along the
+# branch"): the four searches of fig_robustness (horse cut: stiffness cut, push, pull, step)
+# at speeds of the family's verified stable range (gaits from horse gait) and at the
+# table's own gaits; each item a job (about 25 s of one core;
+# experiments/scripts/robustness_branch.sh; resumable), into
+# experiments/continuation/robustness-branch-paper.csv, which fig_robustness draws.
+ROBUSTNESS_BRANCH_ITEMS ?= $(foreach u,5.20 5.25 5.30 5.35 5.40 5.45 5.50 5.55 5.60 5.65 5.70 \
+                              5.75 5.80 5.85 5.90 5.95 6.00 6.05 6.10 6.15 6.68 6.72,u-$(u)) \
+                          $(CONTINUATION_GAITS)
+.PHONY: robustness-branch
+robustness-branch: all
+	HORSE=$(BUILD)/horse OUT=experiments/continuation/robustness-branch-paper.csv \
+	    bash experiments/scripts/robustness_branch.sh $(ROBUSTNESS_BRANCH_ITEMS)
+
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.
 paper-deps:
