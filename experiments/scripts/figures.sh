@@ -245,7 +245,9 @@ add_job "fig aerial" "$OUT/fig_aerial.png" "figures/fig_aerial.gp $GP_COMMON $TA
 fig_td_inputs="figures/fig_touchdown.gp $GP_COMMON figures/ref/touchdown_horses.csv $TABLES/table_touchdown.csv $DATA/touchdown/stride.csv"
 [ ${#FRICTION_GAITS[@]} -eq 0 ] || fig_td_inputs+=" $TABLES/table_touchdown_friction.csv"
 add_job "fig touchdown" "$OUT/fig_touchdown.png" "$fig_td_inputs" "$(gp_cmd figures/fig_touchdown.gp $OUT/fig_touchdown.pdf)"
-add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv" "$(gp_cmd figures/fig_robustness.gp $OUT/fig_robustness.pdf)"
+# The same searches along the paper-valued family (make robustness-branch), committed data.
+ROBUST_BRANCH=${ROBUST_BRANCH:-experiments/continuation/robustness-branch-paper.csv}
+add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv$([ -f "$ROBUST_BRANCH" ] && echo " $ROBUST_BRANCH")" "gnuplot -e \"tables='$TABLES'; out='$OUT'; branch='$ROBUST_BRANCH'\" figures/fig_robustness.gp && $PDF_DATE $OUT/fig_robustness.pdf"
 # The continuation branch is committed data (make continuation, about an hour): the
 # figure only plots it.
 BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
