@@ -72,6 +72,18 @@ mkdir -p "$B"
         fi
     fi
     echo "\\newcommand{\\FrictionTableNote}{$fnote}"
+    # The friction table's stride frequency at each speed (the 20 cycles after 5 s that
+    # horse phases averaged, make figures), beside the paper's 1/0.447 s: its clocks are
+    # searched per speed, so claim (ii) does not hold for it.
+    ff=""
+    for f in "$OUT"/data/friction/phases/gallop-*/phases_cycles.csv; do
+        [ -f "$f" ] || continue
+        u=${f%/phases_cycles.csv}; u=${u##*/gallop-}
+        ff+=$(awk -F, -v u="$u" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+            { t += $(c["duration_s"]); n++ } END { if (n) printf "%s: %.2f; ", u, n / t }' "$f")
+    done
+    if [ -n "$ff" ]; then ff="${ff%; }\\,Hz"; else ff="not measured (make figures)"; fi
+    echo "\\newcommand{\\FrictionFreqs}{$ff}"
     # The largest Floquet multiplier modulus of each gait (tests/reference/results.csv,
     # make reference; horse orbit), "--" where no period-1 orbit was found.
     ref=tests/reference/results.csv
