@@ -441,19 +441,10 @@ set_tests_properties(test_lab_solutions PROPERTIES LABELS "lab" TIMEOUT 1200)
 # about four times the AMD EPYC's time per evaluation): a limit stops a hung test,
 # it does not time one (make bench does that).
 # ctest -j runs the costliest tests first. A fresh clone has no measured times
-# (Testing/Temporary/CTestCostData.txt), so these are the seconds of the clean-clone CI
-# run of 2026-12-25 on a 2-core machine (the two longest as measured on a slower one).
-# Without the middle ones, test_scan and test_gait_cmd started last and ran on one core
-# for half a minute while the other had nothing left to do.
+# (Testing/Temporary/CTestCostData.txt), so these are the seconds a 2-core
+# machine measured: without them the two longest tests start last.
 set_tests_properties(test_orbit PROPERTIES COST 330)
 set_tests_properties(test_bands PROPERTIES COST 310)
 set_tests_properties(test_gaits PROPERTIES COST 180)
 set_tests_properties(test_gaits_paper_neck PROPERTIES COST 160)
-set_tests_properties(test_gaits_friction PROPERTIES COST 57)
-set_tests_properties(test_scan PROPERTIES COST 36)
-set_tests_properties(test_gait_cmd PROPERTIES COST 26)
-set_tests_properties(test_figures_cli PROPERTIES COST 21)
-set_tests_properties(test_search PROPERTIES COST 17)
-set_tests_properties(test_jobs_slurm PROPERTIES COST 12)
-set_tests_properties(test_regression PROPERTIES COST 9)
-set_tests_properties(test_lab_solutions PROPERTIES COST 8)
+set_tests_properties(test_gaits_friction PROPERTIES COST 40)
