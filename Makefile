@@ -189,9 +189,9 @@ continuation-settle: all
 # resumable). Into experiments/continuation/stability-map-{paper,soft-neck}.csv and their
 # -boundary.csv, which make figures draws (fig_stability_map).
 # The committed maps hold these columns; add speeds (or gait files) to map more.
-STABILITY_MAP_PAPER ?= 5.2 6.0 6.2 6.4 6.6 6.8 7.0 7.2 experiments/gaits/gallop-7.4.ini \
-                       experiments/gaits/gallop-7.6.ini
-STABILITY_MAP_SOFT ?= $(foreach u,5.2 6.0 6.4 6.8 7.2 7.6 7.8,experiments/gaits/soft-neck/gallop-$(u).ini)
+STABILITY_MAP_PAPER ?= experiments/gaits/gallop-5.0.ini 5.2 5.4 5.6 5.8 6.0 6.2 6.4 6.6 6.8 7.0 7.2 \
+                       experiments/gaits/gallop-7.4.ini experiments/gaits/gallop-7.6.ini
+STABILITY_MAP_SOFT ?= $(foreach u,5.0 5.2 5.6 6.0 6.4 6.8 7.2 7.4 7.6 7.8,experiments/gaits/soft-neck/gallop-$(u).ini)
 .PHONY: stability-map
 stability-map: all
 	HORSE=$(BUILD)/horse OUT=experiments/continuation/stability-map-paper.csv \
@@ -218,6 +218,18 @@ ROBUSTNESS_BRANCH_ITEMS ?= $(foreach u,5.20 5.25 5.30 5.35 5.40 5.45 5.50 5.55 5
 robustness-branch: all
 	HORSE=$(BUILD)/horse OUT=experiments/continuation/robustness-branch-paper.csv \
 	    bash experiments/scripts/robustness_branch.sh $(ROBUSTNESS_BRANCH_ITEMS)
+
+# Two verdicts for every gait of a table (#36's robust verdicts): horse check's trend p
+# in both windows, marked borderline within a factor 2 of 0.05, beside the leading
+# multiplier of the gait's cycle from simulation (horse scan at its own k_neck);
+# experiments/scripts/gait_verdicts.sh, a job a gait (about a minute of one core),
+# resumable. VERDICT_TABLE names the output's suffix.
+VERDICT_TABLE ?= friction
+VERDICT_GAITS ?= $(sort $(wildcard experiments/gaits/$(VERDICT_TABLE)/gallop-*.ini))
+.PHONY: gait-verdicts
+gait-verdicts: all
+	HORSE=$(BUILD)/horse OUT=experiments/continuation/verdicts-$(VERDICT_TABLE).csv \
+	    bash experiments/scripts/gait_verdicts.sh $(VERDICT_GAITS)
 
 # The reproduction report, paper/reproduction.pdf, from paper/reproduction.tex and the
 # figures and tables of make figures (FIGURES_OUT). See paper/README.md.

@@ -43,9 +43,14 @@ static const opt gait_opts[] = {
     { "--table", OPT_STRING, ARG(table), 0, 0, 0, "DIR", "a folder", NULL,
       "the family: DIR/gallop-*.ini (default " DEFAULT_TABLE ")" },
     { "--branch", OPT_STRING, ARG(branch), 0, 0, 0, "B.csv", "a file name", NULL,
-      "its branch (default " DEFAULT_BRANCH ")" },
+      "its branch (default " DEFAULT_BRANCH ");\n"
+      "none: the unknowns at U alone, no [state], for any U\n"
+      "between the family's first and last speeds, stable or\n"
+      "not (a candidate to check or refine:\n"
+      "experiments/scripts/family_chain.sh)" },
     { "--verified", OPT_STRING, ARG(verified), 0, 0, 0, "V.csv", "a file name", NULL,
-      "its checked multipliers (default\n" DEFAULT_VERIFIED ")" },
+      "its checked multipliers (default\n" DEFAULT_VERIFIED ";\n"
+      "or a settled file, make continuation-settle's form)" },
     { "--unverified", OPT_FLAG, ARG(unverified), 0, 0, 0, NULL, NULL, NULL,
       "between any two branch points, stable or not (for a study\n"
       "of the cycle there, e.g. horse orbit --follow; the file\n"
@@ -85,7 +90,10 @@ void usage_gait(FILE *f)
     opt_usage(&gait_command, f);
 }
 
-/* The verified file's verdict per branch point: 1 verified and stable, 0 not. */
+/* The verified file's verdict per branch point: 1 verified and stable, 0 not. Two forms:
+ * horse continue --verify's (point, agree and the two simulated estimates) and
+ * experiments/scripts/settle_scan.sh's (item point-K and horse scan's verdict, which is
+ * stable only when its two estimates agree and lie below 1). */
 static int read_stable(const char *path, int n, int *stable)
 {
     csv_table t;
@@ -96,7 +104,23 @@ static int read_stable(const char *path, int n, int *stable)
     }
     for (int k = 0; k < n; k++)
         stable[k] = 0;
+    int settled = csv_column(&t, "item") >= 0 && csv_column(&t, "verdict") >= 0;
     for (int i = 0; i < t.n_rows; i++) {
+        if (settled) {
+            const char *item = csv_text(&t, i, "item"), *verdict = csv_text(&t, i, "verdict");
+            int k = -1, used = 0;
+            if (strncmp(item, "u-", 2) == 0)
+                continue;                   /* a speed between points: not a point's verdict */
+            if (sscanf(item, "point-%d%n", &k, &used) != 1 || item[used] != '\0' || k < 0 ||
+                k >= n) {
+                fprintf(stderr, "horse gait: --verified: %s, row %d: item '%s' is neither "
+                                "point-K of the branch's 0..%d nor u-U\n", path, i + 1, item, n - 1);
+                csv_free(&t);
+                return HORSE_EXIT_BAD_INPUT;
+            }
+            stable[k] = strcmp(verdict, "stable") == 0;
+            continue;
+        }
         double k = csv_number(&t, i, "point");
         double a = csv_number(&t, i, "max_modulus_sim_a");
         double b = csv_number(&t, i, "max_modulus_sim_b");
@@ -143,13 +167,53 @@ static int load_table(const char *dir, family *fam)
             globfree(&g);
         return HORSE_EXIT_BAD_INPUT;
     }
-    int n = g.gl_pathc > FAMILY_MAX ? FAMILY_MAX : (int)g.gl_pathc;
+    if (g.gl_pathc > FAMILY_MAX) {
+        fprintf(stderr, "horse gait: --table %s: %zu gait files, more than a family's %d\n", dir,
+                (size_t)g.gl_pathc, FAMILY_MAX);
+        globfree(&g);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    int n = (int)g.gl_pathc;
     for (int i = 0; i < n; i++) {
         snprintf(paths[i], sizeof paths[i], "%s", g.gl_pathv[i]);
         names[i] = paths[i];
     }
     globfree(&g);
     return cli_load_family("gait", names, n, fam);
+}
+
+/* --branch none: the family's unknowns at U on the fixed parameters and [start] of the
+ * member just below U (the member itself at a member's speed); no [state]. */
+static int write_unknowns(const gait_args *a, const family *fam)
+{
+    double lo = fam->cfg[0].gait.speed, hi = fam->cfg[fam->n - 1].gait.speed;
+    if (!(a->speed >= lo - 1e-9 && a->speed <= hi + 1e-9)) {
+        fprintf(stderr, "horse gait: --speed %g m/s: the family of %s spans U %.4f-%.4f m/s "
+                        "only\n", a->speed, a->table, lo, hi);
+        return HORSE_EXIT_BAD_INPUT;
+    }
+    int j = 0;
+    while (j + 1 < fam->n && fam->cfg[j + 1].gait.speed <= a->speed + 1e-9)
+        j++;
+    int k = j + 1 < fam->n ? j + 1 : j;
+    horse_config out = fam->cfg[j];
+    out.gait = family_at(fam, a->speed);
+    out.state_given = 0;
+    char comment[2048], err[1024];
+    snprintf(comment, sizeof comment,
+             "A gait at U = %g m/s, written by horse gait --branch none from the family of\n"
+             "%s (%d gaits): the six unknowns linear in U between\n"
+             "%s and\n%s,\n"
+             "every other key and the start from the first. Not checked: no branch says\n"
+             "whether its cycle is stable.",
+             a->speed, a->table, fam->n, fam->path[j], fam->path[k]);
+    if (gait_file_write(a->out, &out, comment, err, sizeof err) != GAIT_OK) {
+        fprintf(stderr, "horse gait: %s\n", err);
+        return HORSE_EXIT_FAILURE;
+    }
+    printf("%s: U = %g m/s, the unknowns between %s and %s\n", a->out, a->speed, fam->path[j],
+           fam->path[k]);
+    return HORSE_EXIT_OK;
 }
 
 int cmd_gait(int argc, char **argv)
@@ -180,10 +244,12 @@ int cmd_gait(int argc, char **argv)
     rc = load_table(a.table, &fam);
     if (rc)
         return rc;
+    char err[1024];
+    if (strcmp(a.branch, "none") == 0)
+        return write_unknowns(&a, &fam);
     static branch_point pts[BRANCH_FILE_MAX_POINTS];
     static int stable[BRANCH_FILE_MAX_POINTS];
     int n = 0;
-    char err[1024];
     if ((rc = branch_file_read(a.branch, 2, pts, &n, err, sizeof err)) != HORSE_EXIT_OK) {
         fprintf(stderr, "horse gait: --branch: %s\n", err);
         return rc;

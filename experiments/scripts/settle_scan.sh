@@ -6,8 +6,10 @@
 # strides at 1e-10 each. Used for the branch points continuation-verify could not verify
 # and for speeds between them. Each item is a job of experiments/scripts/jobs.sh.
 #
-#   HORSE=build/horse BRANCH=B.csv OUT=S.csv bash experiments/scripts/settle_scan.sh ITEM...
+#   HORSE=build/horse BRANCH=B.csv OUT=S.csv [TABLE=DIR] bash experiments/scripts/settle_scan.sh ITEM...
 #
+# TABLE: the family's folder (default experiments/gaits, the paper-valued table); the scan
+# holds controller.k_neck at its members' value.
 # ITEM: point-K (branch point K, at its U) or u-U (a nominal speed U, m/s). OUT: one row an
 # item (item, the mean speed of the branch's cycle there, interpolated linearly between
 # its points, then horse scan's columns). Resumable: an item whose result
@@ -17,11 +19,17 @@ cd "$(dirname "$0")/../.." || exit 1
 HORSE=${HORSE:-build/horse}
 BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
 OUT=${OUT:-experiments/continuation/gallop-branch-settled.csv}
+TABLE=${TABLE:-experiments/gaits}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 die() { echo "continuation-settle: $*" >&2; exit 1; }
 [ $# -ge 1 ] || die "usage: settle_scan.sh point-K|u-U..."
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 [ -f "$BRANCH" ] || die "no branch $BRANCH (make continuation)"
+first=$(ls "$TABLE"/gallop-*.ini 2>/dev/null | head -n1)
+[ -n "$first" ] || die "no gait files in $TABLE"
+k=$(awk '/^\[/ { s = ($0 ~ /^\[controller\]/) } s && $1 == "k_neck" { print $3; exit }' "$first")
+[ -n "$k" ] || k=$("$HORSE" params 2>/dev/null | awk '$1 == "controller.k_neck" { print $2; exit }')
+[ -n "$k" ] || die "$first has no controller.k_neck, and horse params names no default"
 dir=${OUT%.csv}.points
 mkdir -p "$dir/logs" || die "cannot create $dir"
 list=$dir/settle.jobs.$$
@@ -40,15 +48,15 @@ for item in "$@"; do
     esac
     [ -f "$dir/$item.csv" ] && continue
     printf '%s\t%s\t%s\n' "$item" "$dir/$item.csv" \
-        "$HORSE gait --speed $u --unverified --out $dir/$item.ini >/dev/null && $HORSE scan $dir/$item.ini --vary controller.k_neck --min 1000 --max 1000 --step 100 --out $dir/$item.csv && rm -f $dir/$item.ini" >>"$list"
+        "$HORSE gait --speed $u --unverified --table $TABLE --branch $BRANCH --out $dir/$item.ini >/dev/null && $HORSE scan $dir/$item.ini --vary controller.k_neck --min $k --max $k --step 100 --out $dir/$item.csv && rm -f $dir/$item.ini" >>"$list"
 done
 bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
 rc=$?
 rm -f "$list"
 tmp=$OUT.tmp.$$
 {
-    echo "# written by: experiments/scripts/settle_scan.sh (BRANCH=$BRANCH), from $dir/ITEM.csv"
-    echo "# each item: horse gait --speed U --unverified, then horse scan --vary controller.k_neck --min 1000 --max 1000 --step 100 (docs/orbit.md, \"The stability map\")"
+    echo "# written by: experiments/scripts/settle_scan.sh (BRANCH=$BRANCH$([ "$TABLE" = experiments/gaits ] || echo ", TABLE=$TABLE")), from $dir/ITEM.csv"
+    echo "# each item: horse gait --speed U --unverified, then horse scan --vary controller.k_neck --min $k --max $k --step 100 (docs/orbit.md, \"The stability map\")"
     first=1
     for f in "$dir"/*.csv; do
         [ -f "$f" ] || continue
