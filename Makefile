@@ -180,6 +180,30 @@ continuation-settle: all
 	HORSE=$(BUILD)/horse BRANCH=$(CONTINUATION_BRANCH) \
 	    bash experiments/scripts/settle_scan.sh $(CONTINUATION_SETTLE)
 
+# The soft-neck table's family at every 0.1 m/s (docs/orbit.md, "A family of gallops"):
+# a chain of local refinements from 5.0 to 7.8 m/s, each speed seeded by its neighbours
+# (experiments/scripts/family_chain.sh; a local search where the interpolated unknowns do
+# not hold), into experiments/gaits/soft-neck-family/ (the table's gaits linked in).
+# Sequential, resumable; about half an hour on 2 cores.
+.PHONY: family-soft-neck
+family-soft-neck: all
+	HORSE=$(BUILD)/horse TABLE=experiments/gaits/soft-neck FAMILY=experiments/gaits/soft-neck-family \
+	    bash experiments/scripts/family_chain.sh
+
+# That family's period-1 branch (as make continuation), and each of its points settled
+# onto the cycle and estimated twice from simulation (as make continuation-settle), which
+# fig_continuation_soft_neck draws and horse gait --family soft-neck reads.
+SOFT_FAMILY ?= experiments/gaits/soft-neck-family
+SOFT_BRANCH ?= experiments/continuation/soft-neck-branch.csv
+SOFT_SETTLED ?= experiments/continuation/soft-neck-branch-settled.csv
+.PHONY: continuation-soft-neck
+continuation-soft-neck: all
+	$(BUILD)/horse continue $(sort $(wildcard $(SOFT_FAMILY)/gallop-*.ini)) --from 5.0 --to 7.8 \
+	    --out $(SOFT_BRANCH) $(if $(wildcard $(SOFT_BRANCH)),--resume)
+	HORSE=$(BUILD)/horse BRANCH=$(SOFT_BRANCH) TABLE=$(SOFT_FAMILY) OUT=$(SOFT_SETTLED) \
+	    bash experiments/scripts/settle_scan.sh \
+	    $$(awk -F, '/^#/ { next } h++ { printf "point-%s ", $$1 }' $(SOFT_BRANCH))
+
 # Where in (speed, stance neck spring) the period-1 gallop is stable (docs/orbit.md, "The
 # stability map"): for each column, a speed of the paper-valued family (its cycle from
 # horse gait --unverified) or a gait of a table, horse scan moves controller.k_neck over

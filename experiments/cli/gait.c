@@ -25,7 +25,7 @@
 #include "stride_map.h"
 
 typedef struct gait_args {
-    const char *out, *table, *branch, *verified;
+    const char *out, *table, *branch, *verified, *family;
     double speed;
     int unverified, help;
 } gait_args;
@@ -34,12 +34,21 @@ typedef struct gait_args {
 #define DEFAULT_TABLE "experiments/gaits"
 #define DEFAULT_BRANCH "experiments/continuation/gallop-branch.csv"
 #define DEFAULT_VERIFIED "experiments/continuation/gallop-branch-verified.csv"
+#define SOFT_TABLE "experiments/gaits/soft-neck-family"
+#define SOFT_BRANCH "experiments/continuation/soft-neck-branch.csv"
+#define SOFT_VERIFIED "experiments/continuation/soft-neck-branch-settled.csv"
 
 static const opt gait_opts[] = {
     { "--speed", OPT_NUMBER, ARG(speed), 0.5, 20, 0, "U", "a speed", "m/s",
       "the nominal speed, m/s (required)" },
     { "--out", OPT_STRING, ARG(out), 0, 0, 0, "G.ini", "a file name", NULL,
       "the gait file to write (required)" },
+    { "--family", OPT_STRING, ARG(family), 0, 0, 0, "NAME", "paper or soft-neck", NULL,
+      "a committed family: paper (the default: the paper-valued\n"
+      "table, its branch and verification) or soft-neck (the\n"
+      "soft-neck table at every 0.1 m/s, " SOFT_TABLE ",\n"
+      "its branch and settled points); not with --table,\n"
+      "--branch or --verified" },
     { "--table", OPT_STRING, ARG(table), 0, 0, 0, "DIR", "a folder", NULL,
       "the family: DIR/gallop-*.ini (default " DEFAULT_TABLE ")" },
     { "--branch", OPT_STRING, ARG(branch), 0, 0, 0, "B.csv", "a file name", NULL,
@@ -60,8 +69,9 @@ static const opt gait_opts[] = {
 
 static const opt_command gait_command = {
     "gait",
-    "usage: horse gait --speed U --out G.ini [--table DIR] [--branch B.csv]\n"
-    "                  [--verified V.csv] [--unverified]\n"
+    "usage: horse gait --speed U --out G.ini [--family paper|soft-neck]\n"
+    "                  [--table DIR] [--branch B.csv|none] [--verified V.csv]\n"
+    "                  [--unverified]\n"
     "\n"
     "A gait at speed U from a family of gaits and its period-1 branch\n"
     "(docs/orbit.md). The family is the table's gait files; between two of them\n"
@@ -221,9 +231,6 @@ int cmd_gait(int argc, char **argv)
     gait_args a;
     memset(&a, 0, sizeof a);
     a.speed = NAN;
-    a.table = DEFAULT_TABLE;
-    a.branch = DEFAULT_BRANCH;
-    a.verified = DEFAULT_VERIFIED;
     int npos = 0;
     int rc = opt_parse(&gait_command, &a, argc, argv, &npos);
     if (rc)
@@ -232,6 +239,25 @@ int cmd_gait(int argc, char **argv)
         usage_gait(stdout);
         return HORSE_EXIT_OK;
     }
+    if (a.family) {
+        if (a.table || a.branch || a.verified)
+            return opt_bad_usage(&gait_command, "%s", "--family names the table, branch and "
+                                 "verified file itself: not with --table, --branch or --verified");
+        if (strcmp(a.family, "soft-neck") == 0) {
+            a.table = SOFT_TABLE;
+            a.branch = SOFT_BRANCH;
+            a.verified = SOFT_VERIFIED;
+        } else if (strcmp(a.family, "paper") != 0) {
+            return opt_bad_usage(&gait_command, "--family %s: the families are paper and "
+                                 "soft-neck", a.family);
+        }
+    }
+    if (!a.table)
+        a.table = DEFAULT_TABLE;
+    if (!a.branch)
+        a.branch = DEFAULT_BRANCH;
+    if (!a.verified)
+        a.verified = DEFAULT_VERIFIED;
     if (isnan(a.speed))
         return opt_bad_usage(&gait_command, "%s", "--speed U is required");
     if (!a.out)
