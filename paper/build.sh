@@ -82,6 +82,18 @@ mkdir -p "$B"
         ff+=$(awk -F, -v u="$u" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
             { t += $(c["duration_s"]); n++ } END { if (n) printf "%s: %.2f; ", u, n / t }' "$f")
     done
+    # Its verdicts both ways (make gait-verdicts): the trend test's p, borderline within a
+    # factor 2 of 0.05, and the cycle's multiplier from simulation.
+    vf=experiments/continuation/verdicts-friction.csv
+    fv="not computed (make gait-verdicts)"
+    [ -f "$vf" ] && fv=$(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { n++; a = $(c["max_modulus_a"]); b = $(c["max_modulus_b"]); m = a > b ? a : b
+          if (n == 1 || m < lo) lo = m; if (n == 1 || m > hi) hi = m
+          if ($(c["scan_verdict"]) == "stable") s++
+          if ($(c["borderline"]) == "yes") { p = $(c["p_5s"]) < $(c["p_40s"]) ? $(c["p_5s"]) " after 5\\,s" : $(c["p_40s"]) " after 40\\,s"
+                                          bl = bl (bl ? ", " : "") $(c["speed_m_per_s"]) "\\,m/s (p = " p ")" } }
+        END { printf "%d of %d cycles stable by their multipliers from simulation (largest moduli %.2f--%.2f); the trend test is borderline (0.025 $\\le$ p $<$ 0.1) at %s", s, n, lo, hi, bl ? bl : "none" }' "$vf")
+    echo "\\newcommand{\\FrictionVerdicts}{$fv}"
     if [ -n "$ff" ]; then ff="${ff%; }\\,Hz"; else ff="not measured (make figures)"; fi
     echo "\\newcommand{\\FrictionFreqs}{$ff}"
     # The largest Floquet multiplier modulus of each gait (tests/reference/results.csv,
