@@ -16,13 +16,14 @@ HORSE=${HORSE:-build/horse}
 BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
 VERIFIED=${VERIFIED:-experiments/continuation/gallop-branch-verified.csv}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-die() { echo "continuation-verify: $*" >&2; exit 1; }
+WHAT=continuation-verify
+die() { echo "$WHAT: $*" >&2; exit 1; }
+. experiments/scripts/job_list.sh
 [ $# -ge 2 ] || die "usage: continuation_verify.sh GAIT.ini GAIT.ini... (the branch's family)"
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 [ -f "$BRANCH" ] || die "no branch $BRANCH (make continuation)"
 dir=${VERIFIED%.csv}.points
-logs=$dir/logs
-mkdir -p "$logs" || die "cannot create $logs"
+job_list_begin "$dir"
 
 n=$(grep -c '^[0-9]' "$BRANCH")
 points=${POINTS:-0-$((n - 1))}
@@ -31,20 +32,14 @@ list=$(tr ',' '\n' <<<"$points" | awk -F- -v n="$n" '
     /^[0-9]+(-[0-9]+)?$/ { hi = NF == 2 ? $2 : $1; for (k = $1; k <= hi; k++) print k; next }
     { print "bad:" $0 }')
 grep -q '^bad:' <<<"$list" && die "POINTS=$points is not a list of point numbers (I,J-K)"
-jobs_list=$dir/verify.jobs
-: >"$jobs_list"
 for k in $list; do
     [ "$k" -lt "$n" ] || die "$BRANCH has points 0..$((n - 1)), not $k"
     out=$dir/point-$k.csv
     [ -f "$out" ] && continue
-    printf 'point-%s\t%s\t%s\n' "$k" "$out" \
-        "$HORSE continue $* --verify $BRANCH --verify-points $k --out $out" >>"$jobs_list"
+    job_list_add "point-$k" "$out" "$HORSE continue $* --verify $BRANCH --verify-points $k --out $out"
 done
-todo=$(grep -c . "$jobs_list")
-echo "continuation-verify: $todo of $(wc -w <<<"$list") points to compute, $JOBS at a time (about 2 minutes of one core each)"
-bash experiments/scripts/jobs.sh --jobs "$JOBS" "$jobs_list" "$logs"
+job_list_run "$(wc -w <<<"$list") points" "about 2 minutes of one core each"
 rc=$?
-rm -f "$jobs_list"
 
 # Gather: the first point file's header (its settings line must be every file's),
 # the points done, the rows in point order.
@@ -58,14 +53,15 @@ for f in $files; do
         die "$f was made with other settings than $first (remove it to recompute it)"
 done
 done_points=$(for f in $files; do basename "$f" .csv | sed 's/^point-//'; done | sort -n | paste -sd,)
-tmp=$VERIFIED.tmp.$$
-{
-    echo "# written by: experiments/scripts/continuation_verify.sh from $dir/point-K.csv (horse continue $* --verify $BRANCH --verify-points K)"
+family="$*"
+gather() {
+    echo "# written by: experiments/scripts/continuation_verify.sh from $dir/point-K.csv (horse continue $family --verify $BRANCH --verify-points K)"
     grep '^#' "$first" | grep -v '^# written by:\|^# points:'
     echo "# points: $done_points"
     grep -v '^#' "$first" | head -n1
     for f in $files; do grep -v '^#' "$f" | tail -n +2; done
-} >"$tmp" && mv "$tmp" "$VERIFIED" || { rm -f "$tmp"; die "cannot write $VERIFIED"; }
+}
+job_list_gather "$VERIFIED" gather
 agree=$(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
                  { n++; a += $c["agree"] } END { printf "%d of %d", a, n }' "$VERIFIED")
 echo "continuation-verify: $VERIFIED: $agree points verified"

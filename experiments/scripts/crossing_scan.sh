@@ -15,24 +15,23 @@ cd "$(dirname "$0")/../.." || exit 1
 HORSE=${HORSE:-build/horse}
 OUT=${OUT:-experiments/continuation/gallop-crossings.csv}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-die() { echo "crossing-scan: $*" >&2; exit 1; }
+WHAT=crossing-scan
+die() { echo "$WHAT: $*" >&2; exit 1; }
+. experiments/scripts/job_list.sh
 [ $# -ge 1 ] || die "usage: crossing_scan.sh U U..."
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 dir=${OUT%.csv}.points
-mkdir -p "$dir/logs" || die "cannot create $dir"
-list=$dir/scan.jobs
-: >"$list"
+job_list_begin "$dir"
 for u in "$@"; do
     [ -f "$dir/$u.txt" ] && continue
-    printf 'u-%s\t%s\t%s\n' "$u" "$dir/$u.txt" \
-        "$HORSE gait --speed $u --unverified --out $dir/$u.ini >/dev/null && $HORSE orbit $dir/$u.ini --follow 44 --fit-from 3 --accuracy 1e-10 > $dir/$u.tmp && mv $dir/$u.tmp $dir/$u.txt && rm -f $dir/$u.ini" >>"$list"
+    job_list_add "u-$u" "$dir/$u.txt" \
+        "$HORSE gait --speed $u --unverified --out $dir/$u.ini >/dev/null && $HORSE orbit $dir/$u.ini --follow 44 --fit-from 3 --accuracy 1e-10 > $dir/$u.tmp && mv $dir/$u.tmp $dir/$u.txt && rm -f $dir/$u.ini"
 done
-bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
+job_list_run "$# speeds" "about 25 s of one core each"
 rc=$?
-rm -f "$list"
-tmp=$OUT.tmp.$$
-{
-    echo "# written by: experiments/scripts/crossing_scan.sh $*"
+args="$*"
+gather() {
+    echo "# written by: experiments/scripts/crossing_scan.sh $args"
     echo "# the leading multiplier fitted to 42 simulated strides of the family's cycle at U (horse gait --unverified, horse orbit --follow 44 --fit-from 3 --accuracy 1e-10); docs/orbit.md"
     echo "u_m_per_s,max_modulus,lead_re,lead_im,kind,modes,fit_residual"
     for f in "$dir"/*.txt; do
@@ -42,6 +41,7 @@ tmp=$OUT.tmp.$$
         sed -n 's/^leading multipliers fitted.*(\([0-9]*\) modes, fit residual \([^)]*\)): max |multiplier| \([0-9.]*\), \([a-z +-]*\); \([-+]\{0,1\}[0-9.]*\)\([-+][0-9.]*\)i.*/\3,\5,\6,\4,\1,\2/p' "$f" |
             sed "s/^/$u,/"
     done | sort -t, -k1 -n
-} >"$tmp" && mv "$tmp" "$OUT" || { rm -f "$tmp"; die "cannot write $OUT"; }
-echo "crossing-scan: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) speeds"
+}
+job_list_gather "$OUT" gather
+echo "$WHAT: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) speeds"
 exit $rc

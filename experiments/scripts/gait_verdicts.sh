@@ -17,13 +17,13 @@ cd "$(dirname "$0")/../.." || exit 1
 HORSE=${HORSE:-build/horse}
 OUT=${OUT:-experiments/continuation/verdicts-friction.csv}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-die() { echo "gait-verdicts: $*" >&2; exit 1; }
+WHAT=gait-verdicts
+die() { echo "$WHAT: $*" >&2; exit 1; }
+. experiments/scripts/job_list.sh
 [ $# -ge 1 ] || die "usage: gait_verdicts.sh GAIT.ini..."
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 dir=${OUT%.csv}.points
-mkdir -p "$dir/logs" || die "cannot create $dir"
-list=$dir/verdicts.jobs.$$     # per run: two runs on one folder must not share it
-: >"$list" || die "cannot write $list"
+job_list_begin "$dir"
 for g in "$@"; do
     [ -f "$g" ] || die "$g does not exist"
     name=$(basename "$g" .ini)
@@ -32,19 +32,17 @@ for g in "$@"; do
     [ -n "$k" ] || die "$g: no controller.k_neck, and horse params names no default"
     [ -f "$dir/$name.scan.csv" ] && [ -f "$dir/$name.check.json" ] && continue
     # horse check exits 4 for a gait that fails the test: a verdict, not a failure.
-    printf '%s\t%s\t%s\n' "$name" "$dir/$name.scan.csv" \
-        "{ $HORSE check $g --also-transient 40 --also-cycles 45 --json > $dir/$name.check.json.tmp; rc=\$?; [ \$rc -eq 0 ] || [ \$rc -eq 4 ]; } && mv $dir/$name.check.json.tmp $dir/$name.check.json && $HORSE scan $g --vary controller.k_neck --min $k --max $k --step 100 --out $dir/$name.scan.csv" >>"$list"
+    job_list_add "$name" "$dir/$name.scan.csv" \
+        "{ $HORSE check $g --also-transient 40 --also-cycles 45 --json > $dir/$name.check.json.tmp; rc=\$?; [ \$rc -eq 0 ] || [ \$rc -eq 4 ]; } && mv $dir/$name.check.json.tmp $dir/$name.check.json && $HORSE scan $g --vary controller.k_neck --min $k --max $k --step 100 --out $dir/$name.scan.csv"
 done
-echo "gait-verdicts: $(grep -c . "$list") of $# gaits to run, $JOBS at a time (about a minute of one core each)"
-bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
+job_list_run $# "about a minute of one core each"
 rc=$?
-rm -f "$list"
-tmp=$OUT.tmp.$$
-{
-    echo "# written by: experiments/scripts/gait_verdicts.sh $*"
+args=("$@")     # gather is a function: its own $@ is empty
+gather() {
+    echo "# written by: experiments/scripts/gait_verdicts.sh ${args[*]}"
     echo "# p_*: the smallest p of horse check's three trends (apex height, pitch, speed) in the window after 5 s (20 cycles) and after 40 s (45); borderline: 0.025 <= p < 0.1 in either; max_modulus_a/_b, kind, scan_verdict: horse scan at the gait's own k_neck"
     echo "gait,file,speed_m_per_s,stride_frequency_hz,clean_5s,p_5s,clean_40s,p_40s,check_verdict,borderline,scan_verdict,max_modulus_a,max_modulus_b,kind"
-    for g in "$@"; do
+    for g in "${args[@]}"; do
         name=$(basename "$g" .ini)
         [ -f "$dir/$name.scan.csv" ] || continue
         check=$(python3 - "$dir/$name.check.json" <<'EOF'
@@ -67,6 +65,7 @@ EOF
             { printf "%s,%s,%s,%s,%s,%s,%s,%s\n", n, f, $h["speed_m_per_s"], c, $h["verdict"],
                      $h["max_modulus_a"], $h["max_modulus_b"], $h["kind_a"] }'
     done
-} >"$tmp" && mv "$tmp" "$OUT" || { rm -f "$tmp"; die "cannot write $OUT"; }
-echo "gait-verdicts: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) gaits"
+}
+job_list_gather "$OUT" gather
+echo "$WHAT: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) gaits"
 exit $rc

@@ -20,7 +20,9 @@ cd "$(dirname "$0")/../.." || exit 1
 HORSE=${HORSE:-build/horse}
 OUT=${OUT:-experiments/continuation/robustness-branch-paper.csv}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-die() { echo "robustness-branch: $*" >&2; exit 1; }
+WHAT=robustness-branch
+die() { echo "$WHAT: $*" >&2; exit 1; }
+. experiments/scripts/job_list.sh
 KINDS="stiffness push pull step"
 
 # --one ITEM GAIT DIR: one item's four searches into DIR/ITEM/ (a job's command).
@@ -36,9 +38,7 @@ fi
 [ $# -ge 1 ] || die "usage: robustness_branch.sh u-U|GAIT.ini..."
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 dir=${OUT%.csv}.points
-mkdir -p "$dir/logs" || die "cannot create $dir"
-list=$dir/robustness.jobs.$$     # per run: two runs on one folder must not share it
-: >"$list" || die "cannot write $list"
+job_list_begin "$dir"
 for arg in "$@"; do
     case "$arg" in
     u-*)
@@ -52,16 +52,13 @@ for arg in "$@"; do
     *) die "$arg is neither u-U nor a gait file" ;;
     esac
     [ -f "$dir/$item/step.csv" ] && continue
-    printf '%s\t%s\t%s\n' "$item" "$dir/$item/step.csv" \
-        "${make_gait}bash $0 --one $item $gait $dir" >>"$list"
+    job_list_add "$item" "$dir/$item/step.csv" "${make_gait}bash $0 --one $item $gait $dir"
 done
-echo "robustness-branch: $(grep -c . "$list") of $# items to compute, $JOBS at a time (about 40 s of one core each)"
-bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
+job_list_run $# "about 30 s of one core each"
 rc=$?
-rm -f "$list"
-tmp=$OUT.tmp.$$
-{
-    echo "# written by: experiments/scripts/robustness_branch.sh $*"
+args=("$@")     # gather is a function: its own $@ is empty
+gather() {
+    echo "# written by: experiments/scripts/robustness_branch.sh ${args[*]}"
     echo "# each item: horse cut GAIT --disturbance stiffness|push|pull|step (defaults); u-U: GAIT from horse gait --speed U; table-NAME: the table's gait"
     echo "item,gait,u_m_per_s,baseline_stable,cut_pct,cut_paper_pct,push_m_s,pull_m_s,step_cm,cut_failed_by,push_failed_by,pull_failed_by,step_failed_by"
     for d in "$dir"/*/; do
@@ -80,6 +77,7 @@ tmp=$OUT.tmp.$$
                          v["push"], v["pull"], 100 * v["step"], fb["stiffness"], fb["push"], fb["pull"], fb["step"] }' \
             "$d/stiffness.csv" "$d/push.csv" "$d/pull.csv" "$d/step.csv"
     done | sort -t, -k3,3g
-} >"$tmp" && mv "$tmp" "$OUT" || { rm -f "$tmp"; die "cannot write $OUT"; }
-echo "robustness-branch: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) items"
+}
+job_list_gather "$OUT" gather
+echo "$WHAT: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) items"
 exit $rc

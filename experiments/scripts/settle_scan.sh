@@ -21,19 +21,19 @@ BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
 OUT=${OUT:-experiments/continuation/gallop-branch-settled.csv}
 TABLE=${TABLE:-experiments/gaits}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
-die() { echo "continuation-settle: $*" >&2; exit 1; }
+WHAT=continuation-settle
+die() { echo "$WHAT: $*" >&2; exit 1; }
+. experiments/scripts/job_list.sh
 [ $# -ge 1 ] || die "usage: settle_scan.sh point-K|u-U..."
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 [ -f "$BRANCH" ] || die "no branch $BRANCH (make continuation)"
 first=$(ls "$TABLE"/gallop-*.ini 2>/dev/null | head -n1)
 [ -n "$first" ] || die "no gait files in $TABLE"
-k=$(awk '/^\[/ { s = ($0 ~ /^\[controller\]/) } s && $1 == "k_neck" { print $3; exit }' "$first")
-[ -n "$k" ] || k=$("$HORSE" params 2>/dev/null | awk '$1 == "controller.k_neck" { print $2; exit }')
-[ -n "$k" ] || die "$first has no controller.k_neck, and horse params names no default"
+k_neck=$(awk '/^\[/ { s = ($0 ~ /^\[controller\]/) } s && $1 == "k_neck" { print $3; exit }' "$first")
+[ -n "$k_neck" ] || k_neck=$("$HORSE" params 2>/dev/null | awk '$1 == "controller.k_neck" { print $2; exit }')
+[ -n "$k_neck" ] || die "$first has no controller.k_neck, and horse params names no default"
 dir=${OUT%.csv}.points
-mkdir -p "$dir/logs" || die "cannot create $dir"
-list=$dir/settle.jobs.$$
-: >"$list"
+job_list_begin "$dir"
 for item in "$@"; do
     case "$item" in
     point-*)
@@ -47,16 +47,14 @@ for item in "$@"; do
     *) die "$item is neither point-K nor u-U" ;;
     esac
     [ -f "$dir/$item.csv" ] && continue
-    printf '%s\t%s\t%s\n' "$item" "$dir/$item.csv" \
-        "$HORSE gait --speed $u --unverified --table $TABLE --branch $BRANCH --out $dir/$item.ini >/dev/null && $HORSE scan $dir/$item.ini --vary controller.k_neck --min $k --max $k --step 100 --out $dir/$item.csv && rm -f $dir/$item.ini" >>"$list"
+    job_list_add "$item" "$dir/$item.csv" \
+        "$HORSE gait --speed $u --unverified --table $TABLE --branch $BRANCH --out $dir/$item.ini >/dev/null && $HORSE scan $dir/$item.ini --vary controller.k_neck --min $k_neck --max $k_neck --step 100 --out $dir/$item.csv && rm -f $dir/$item.ini"
 done
-bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
+job_list_run "$# items" "about 80 s of one core each"
 rc=$?
-rm -f "$list"
-tmp=$OUT.tmp.$$
-{
+gather() {
     echo "# written by: experiments/scripts/settle_scan.sh (BRANCH=$BRANCH$([ "$TABLE" = experiments/gaits ] || echo ", TABLE=$TABLE")), from $dir/ITEM.csv"
-    echo "# each item: horse gait --speed U --unverified, then horse scan --vary controller.k_neck --min $k --max $k --step 100 (docs/orbit.md, \"The stability map\")"
+    echo "# each item: horse gait --speed U --unverified, then horse scan --vary controller.k_neck --min $k_neck --max $k_neck --step 100 (docs/orbit.md, \"The stability map\")"
     first=1
     for f in "$dir"/*.csv; do
         [ -f "$f" ] || continue
@@ -71,6 +69,7 @@ tmp=$OUT.tmp.$$
                                  return "nan" }
         NR == 1 { sub(/^item,/, "item,mean_speed_m_per_s,"); print; next }
         { i = index($0, ","); print substr($0, 1, i) sprintf("%.6f", mean($3)) "," substr($0, i + 1) | "sort -t, -k4,4n" }'
-} >"$tmp" && mv "$tmp" "$OUT" || { rm -f "$tmp"; die "cannot write $OUT"; }
-echo "continuation-settle: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) items"
+}
+job_list_gather "$OUT" gather
+echo "$WHAT: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) items"
 exit $rc

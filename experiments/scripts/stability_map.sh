@@ -18,13 +18,13 @@ HORSE=${HORSE:-build/horse}
 OUT=${OUT:-experiments/continuation/stability-map-paper.csv}
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 SCAN="--vary controller.k_neck --min 300 --max 1200 --step 100 --refine 25"
-die() { echo "stability-map: $*" >&2; exit 1; }
+WHAT=stability-map
+die() { echo "$WHAT: $*" >&2; exit 1; }
+. experiments/scripts/job_list.sh
 [ $# -ge 1 ] || die "usage: stability_map.sh COLUMN... (a speed, or a gait file)"
 [ -x "$HORSE" ] || die "$HORSE is not an executable (make)"
 dir=${OUT%.csv}.points
-mkdir -p "$dir/logs" || die "cannot create $dir"
-list=$dir/map.jobs.$$     # per run: two runs on one map must not share it
-: >"$list"
+job_list_begin "$dir"
 for c in "$@"; do
     case "$c" in
     *.ini)
@@ -37,22 +37,21 @@ for c in "$@"; do
         cmd="$HORSE gait --speed $c --unverified --out $dir/$name.ini >/dev/null && $HORSE scan $dir/$name.ini $SCAN --out $dir/$name.csv && rm -f $dir/$name.ini" ;;
     esac
     [ -f "$dir/$name.csv" ] && continue
-    printf '%s\t%s\t%s\n' "$name" "$dir/$name.csv" "$cmd" >>"$list"
+    job_list_add "$name" "$dir/$name.csv" "$cmd"
 done
-echo "stability-map: $(grep -c . "$list") of $# columns to compute, $JOBS at a time (7-17 minutes each on a shared 2-core machine)"
-bash experiments/scripts/jobs.sh --jobs "$JOBS" "$list" "$dir/logs"
+job_list_run "$# columns" "7-17 minutes each on a shared 2-core machine"
 rc=$?
-rm -f "$list"
-tmp=$OUT.tmp.$$
-{
-    echo "# written by: experiments/scripts/stability_map.sh $*"
+args="$*"
+gather() {
+    echo "# written by: experiments/scripts/stability_map.sh $args"
     echo "# each column: horse scan GAIT $SCAN (docs/orbit.md, \"The stability map\"); its rows in value order"
     first=1
     for f in "$dir"/*.csv; do
         [ -f "$f" ] || continue
         if [ $first = 1 ]; then grep -v '^#' "$f" | head -n1 | sed 's/^/column,/'; first=0; fi
         grep -v '^#' "$f" | tail -n +2 | sed "s/^/$(basename "$f" .csv),/"
-    done | awk -F, 'NR == 1 { print; next } { print | "sort -t, -k3,3n -k4,4n" }'
-} >"$tmp" && mv "$tmp" "$OUT" || { rm -f "$tmp"; die "cannot write $OUT"; }
-echo "stability-map: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) points"
+    done | awk -F, 'NR == 1 { print; fflush(); next } { print | "sort -t, -k3,3n -k4,4n" }'
+}
+job_list_gather "$OUT" gather
+echo "$WHAT: $OUT: $(($(grep -vc '^#' "$OUT") - 1)) points"
 exit $rc
