@@ -19,7 +19,10 @@ have_settled = system("test -f '".settled."' && echo 1 || echo 0") + 0
 settled_data = have_settled ? settled : '/dev/null'
 # Its tolerance, from its settings line.
 tol = have_verified ? system("sed -n 's/^# settings:.*tolerance \\([0-9.e+-]*\\);.*/\\1/p' '".verified."'") : ''
-name = 'fig_continuation'
+if (!exists("name")) name = 'fig_continuation'
+# Which family (the title's words) and the speeds drawn.
+if (!exists("family")) family = 'The paper-valued family'
+if (!exists("umax")) umax = 7.5
 
 # The four values of a verified point: fd 1e-5, 1e-4, 1e-6 at 1e-8, 1e-5 at 1e-10.
 vmin(a, b, c, d) = a < b ? (a < c ? (a < d ? a : d) : (c < d ? c : d)) : (b < c ? (b < d ? b : d) : (c < d ? c : d))
@@ -36,21 +39,25 @@ eval cell_cmd(branch, last, 'max_modulus'); m_end = VALUE
 do for [fmt in 'pdf png'] {
     eval term_for(fmt, name, 18, 7)
     keyfont = fmt eq 'pdf' ? ',6' : ',14'
-    set multiplot layout 1,3 title 'The period-1 gallop along its branch (pseudo-arclength continuation in the nominal speed U)' margins 0.07, 0.98, 0.25, 0.8 spacing 0.08
+    set multiplot layout 1,3 title family.': the period-1 gallop along its branch (pseudo-arclength continuation in U)' margins 0.07, 0.98, 0.25, 0.8 spacing 0.08
     set grid lc rgb '#dddddd' lw 1 dt solid
     set xlabel 'mean speed (m/s)'
     # Whole and half metres a second: finer ticks run into each other at this width.
-    set xrange [5.0:7.5]
-    set xtics 5.0, 0.5, 7.5 format '%.1f'
+    set xrange [5.0:umax]
+    set xtics 5.0, 0.5, umax format '%.1f'
     set mxtics 5
     # Keys where the curves are not: above the flat period, left of the rising stride
     # length, below the multipliers (which stay above 0.3).
     set key top right reverse Left box lc rgb '#cccccc' samplen 1.5 width -4 font ''
     set label 90 '{/*0.75 Points: converged orbits (residual < 1e-6 at accuracy 1e-8). U: the six per-speed unknowns interpolated linearly between the committed gaits.}' at screen 0.01, screen 0.02 left
     if (have_verified) {
-        set label 91 sprintf('{/*0.75 (c) red: verified, fitted to simulated strides after two disturbances (agreeing within %s, in kind); grey: FD, 4 settings (bars), 1 a point (line)%s.}', tol, have_settled ? '; blue: settled onto the cycle first, then fitted (horse scan)' : '') at screen 0.01, screen 0.065 left
+        set label 91 sprintf('{/*0.75 (c) red: verified (fits to simulated strides after two disturbances agree within %s, in kind); grey: FD, 4 settings (bars), 1 a point (line)%s.}', tol, have_settled ? '; blue: settled first' : '') at screen 0.01, screen 0.065 left
     } else {
-        set label 91 '{/*0.75 (c): not verified: one FD Jacobian a point (step 1e-5, accuracy 1e-8); make continuation-verify checks points.}' at screen 0.01, screen 0.065 left
+        if (have_settled) {
+            set label 91 '{/*0.75 (c) grey: one FD Jacobian a point (step 1e-5, accuracy 1e-8); blue: settled onto the cycle, then fitted to simulated strides after two disturbances (horse scan): filled verified, open not.}' at screen 0.01, screen 0.065 left
+        } else {
+            set label 91 '{/*0.75 (c): not verified: one FD Jacobian a point (step 1e-5, accuracy 1e-8); make continuation-verify checks points.}' at screen 0.01, screen 0.065 left
+        }
     }
 
     set title '(a) period'
@@ -74,7 +81,13 @@ do for [fmt in 'pdf png'] {
     # Small and right: the one low point (0.3) is at 5.55 m/s.
     set key bottom right width -6 font keyfont
     set label 1 'last point' at u_end, m_end offset -1, -1.5 right font keyfont
-    if (!have_verified) {
+    if (!have_verified && have_settled) {
+    set key bottom left width -2 font keyfont
+    plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
+         branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.5 lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
+         settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with linespoints pt 9 ps 1.0 lc rgb '#2166ac' title 'verified (settled, simulated)', \
+         settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? NaN : column('max_modulus_a')) with points pt 8 ps 1.0 lc rgb '#555555' title 'not verified'
+    } else { if (!have_verified) {
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
          branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus (not verified)', \
          branch using 'mean_speed_m_per_s':(abs($7)) with lines lc rgb '#ef8a62' dt (2,2) title '|Re| of the leading one'
@@ -85,8 +98,8 @@ do for [fmt in 'pdf png'] {
          verified using 'mean_speed_m_per_s':(column('max_modulus_accurate')):(@m4min):(@m4max) with yerrorbars pt 0 lw 0.6 lc rgb '#999999' title 'FD, 4 settings', \
          verified using 'mean_speed_m_per_s':(column('agree') == 1 ? column('max_modulus_sim_a') : NaN) with linespoints pt 7 ps 0.8 lw 1.2 lc rgb '#b2182b' title 'verified (simulated)', \
          verified using 'mean_speed_m_per_s':(column('agree') == 1 ? NaN : column('max_modulus_sim_a')) with points pt 6 ps 0.9 lc rgb '#555555' title 'simulations disagree', \
-         settled_data using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with points pt 9 ps 1.1 lc rgb '#2166ac' title (have_settled ? 'settled on the cycle first (horse scan)' : '')
-    }
+         settled_data using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with points pt 9 ps 1.1 lc rgb '#2166ac' title (have_settled ? 'settled first (horse scan)' : '')
+    } }
     unset label 1
     unset multiplot
     unset output
