@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# horse gait: a gait at a speed between the table's, from the paper-valued family's
-# verified branch, passes the paper's test after 5 s and again over the 45 cycles
-# after 40 s (horse check --also-transient 40 --also-cycles 45); a speed outside the
-# verified stable ranges is refused with the ranges named; bad input exits 2 and
-# writes nothing.
-#   tests/test_gait_cmd.sh PATH/TO/horse SOURCE_DIR UNSTABLE_U U...
+# horse gait: a gait at a speed between the table's, from a family's verified branch
+# (U: the paper-valued family's; soft-neck:U the soft-neck family's, --family
+# soft-neck), passes the paper's test after 5 s and again over the 45 cycles after 40 s
+# (horse check --also-transient 40 --also-cycles 45); a speed outside the verified
+# stable ranges is refused with the ranges named; --branch none writes the unknowns
+# alone; bad input exits 2 and writes nothing.
+#   tests/test_gait_cmd.sh PATH/TO/horse SOURCE_DIR UNSTABLE_U [soft-neck:]U...
 set -u
 horse=${1:?usage: test_gait_cmd.sh PATH/TO/horse SOURCE_DIR UNSTABLE_U U...}
 root=${2:?usage: test_gait_cmd.sh PATH/TO/horse SOURCE_DIR UNSTABLE_U U...}
@@ -36,8 +37,26 @@ run 0 "--unverified writes a gait where the branch is not verified stable" --spe
 contains "$work/g-unverified.ini" "NOT both verified stable" "the file says it is not verified"
 rm -f "$work/g-unverified.ini"
 
-for u in "$@"; do
-    run 0 "a gait at $u m/s" --speed "$u" --out "$work/g-$u.ini"
+run 2 "--family with --table" --family soft-neck --table experiments/gaits --speed 6 --out "$work/g.ini"
+contains "$work/err" "not with --table" "the clash is named"
+run 2 "an unknown family" --family soft --speed 6 --out "$work/g.ini"
+contains "$work/err" "the families are paper and soft-neck" "the families are named"
+run 2 "--branch none off the family's speeds" --branch none --speed 8.5 --out "$work/g.ini"
+contains "$work/err" "spans U" "the family's span is named"
+check "bad input wrote no gait" test ! -e "$work/g.ini"
+run 0 "--branch none writes the unknowns at U" --table experiments/gaits/soft-neck --branch none \
+    --speed 6.5 --out "$work/g-none.ini"
+check "--branch none writes no [state]" bash -c "! grep -q '^\[state\]' '$work/g-none.ini'"
+check "--branch none's unknowns lie between its neighbours'" awk '
+    FNR == 1 { f++ } /^\[/ { s = ($0 ~ /^\[gait\]/) } s && $1 == "hind1_angle" { v[f] = $3 }
+    END { exit !((v[1] - v[2]) * (v[1] - v[3]) < 0) }' "$work/g-none.ini" \
+    experiments/gaits/soft-neck/gallop-6.4.ini experiments/gaits/soft-neck/gallop-6.8.ini
+
+for arg in "$@"; do
+    u=${arg#*:}
+    fam=()
+    [ "$u" = "$arg" ] || fam=(--family "${arg%%:*}")
+    run 0 "a gait at $u m/s${fam[*]:+ (${fam[*]})}" "${fam[@]}" --speed "$u" --out "$work/g-$u.ini"
     "$horse" check "$work/g-$u.ini" --also-transient 40 --also-cycles 45 >"$work/check-$u" 2>&1
     rc=$?
     if [ $rc -eq 0 ]; then pass; else

@@ -261,6 +261,16 @@ if [ -f "$BRANCH" ]; then
 else
     echo "figures: note: $BRANCH does not exist (make continuation): no fig_continuation" >&2
 fi
+# The soft-neck table's family (make family-soft-neck) along its branch, each point settled
+# and fitted (make continuation-soft-neck): the same figure for that family.
+SOFT_BRANCH=${SOFT_BRANCH:-experiments/continuation/soft-neck-branch.csv}
+SOFT_SETTLED=${SOFT_SETTLED:-experiments/continuation/soft-neck-branch-settled.csv}
+if [ -f "$SOFT_BRANCH" ] && [ -f "$SOFT_SETTLED" ]; then
+    add_job "fig continuation soft neck" "$OUT/fig_continuation_soft_neck.png" "figures/fig_continuation.gp $GP_COMMON $SOFT_BRANCH $SOFT_SETTLED" \
+        "gnuplot -e \"out='$OUT'; name='fig_continuation_soft_neck'; family='The soft-neck family'; umax=8.0; branch='$SOFT_BRANCH'; verified='/nonexistent'; settled='$SOFT_SETTLED'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation_soft_neck.pdf"
+else
+    echo "figures: note: $SOFT_BRANCH or $SOFT_SETTLED does not exist (make continuation-soft-neck): no fig_continuation_soft_neck" >&2
+fi
 # The stability maps are committed data too (make stability-map, about 1.5 hours on 2 cores).
 MAP_PAPER=${MAP_PAPER:-experiments/continuation/stability-map-paper.csv}
 MAP_SOFT=${MAP_SOFT:-experiments/continuation/stability-map-soft-neck.csv}
