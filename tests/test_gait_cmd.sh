@@ -52,6 +52,17 @@ check "--branch none's unknowns lie between its neighbours'" awk '
     END { exit !((v[1] - v[2]) * (v[1] - v[3]) < 0) }' "$work/g-none.ini" \
     experiments/gaits/soft-neck/gallop-6.4.ini experiments/gaits/soft-neck/gallop-6.8.ini
 
+# The soft-neck family (make family-soft-neck): a member at every 0.1 m/s from 5.0 to 7.8,
+# each passing horse check when the chain kept it, all sharing the table's fixed
+# parameters (horse gait loads them as one family, or refuses).
+fam=experiments/gaits/soft-neck-family
+check "the soft-neck family has 29 members" test "$(ls "$fam"/gallop-*.ini 2>/dev/null | wc -l)" -eq 29
+check "its chain kept every speed 5.0-7.8 m/s after horse check passed" awk -F, '
+    NR > 1 && $9 == "passes" && $2 != "" { ok[$1] = 1 }
+    END { for (k = 50; k <= 78; k++) if (!(sprintf("%.1f", k / 10) in ok)) exit 1 }' "$fam/chain.csv"
+run 0 "--branch none on the soft-neck family (its members load as one family)" --table "$fam" \
+    --branch none --speed 6.55 --out "$work/g-fam.ini"
+
 for arg in "$@"; do
     u=${arg#*:}
     fam=()
