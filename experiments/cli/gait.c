@@ -46,7 +46,7 @@ static const opt gait_opts[] = {
     { "--family", OPT_STRING, ARG(family), 0, 0, 0, "NAME", "paper or soft-neck", NULL,
       "a committed family: paper (the default: the paper-valued\n"
       "table, its branch and verification) or soft-neck (the\n"
-      "soft-neck table at every 0.1 m/s, " SOFT_TABLE ",\n"
+      "soft-neck table at every 0.1 m/s,\n" SOFT_TABLE ",\n"
       "its branch and settled points); not with --table,\n"
       "--branch or --verified" },
     { "--table", OPT_STRING, ARG(table), 0, 0, 0, "DIR", "a folder", NULL,
