@@ -41,7 +41,7 @@ args=("$@")     # gather is a function: its own $@ is empty
 gather() {
     echo "# written by: experiments/scripts/gait_verdicts.sh ${args[*]}"
     echo "# p_*: the smallest p of horse check's three trends (apex height, pitch, speed) in the window after 5 s (20 cycles) and after 40 s (45); borderline: 0.025 <= p < 0.1 in either; max_modulus_a/_b, kind, scan_verdict: horse scan at the gait's own k_neck"
-    echo "gait,file,speed_m_per_s,stride_frequency_hz,clean_5s,p_5s,clean_40s,p_40s,check_verdict,borderline,scan_verdict,max_modulus_a,max_modulus_b,kind"
+    echo "gait,file,speed_m_per_s,mean_speed_m_per_s,stride_frequency_hz,clean_5s,p_5s,clean_40s,p_40s,check_verdict,borderline,scan_verdict,max_modulus_a,max_modulus_b,kind"
     for g in "${args[@]}"; do
         name=$(basename "$g" .ini)
         [ -f "$dir/$name.scan.csv" ] || continue
@@ -54,12 +54,12 @@ def pmin(w):
     return min(p.values()) if p else float("nan")
 p5, p40 = pmin(c), pmin(a)
 border = any(0.025 <= p < 0.1 for p in (p5, p40))
-print("%.3f,%d/%d,%.4g,%d/%d,%.4g,%s,%s" % (
-    c.get("stride_frequency", float("nan")), c.get("clean_cycles", 0), c.get("n_cycles", 0), p5,
+print("%.4f,%.3f,%d/%d,%.4g,%d/%d,%.4g,%s,%s" % (
+    c.get("mean_speed", float("nan")), c.get("stride_frequency", float("nan")), c.get("clean_cycles", 0), c.get("n_cycles", 0), p5,
     a.get("clean_cycles", 0), a.get("n_cycles", 0), p40,
     "stable" if c.get("exit_status") == 0 else "not stable", "yes" if border else "no"))
 EOF
-) || check=",,,,,,,"
+) || check=",,,,,,,,"
         grep -v '^#' "$dir/$name.scan.csv" | awk -F, -v n="$name" -v f="$g" -v c="$check" '
             NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
             { printf "%s,%s,%s,%s,%s,%s,%s,%s\n", n, f, $h["speed_m_per_s"], c, $h["verdict"],
