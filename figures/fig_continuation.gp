@@ -17,6 +17,10 @@ have_verified = system("test -f '".verified."' && echo 1 || echo 0") + 0
 have_settled = system("test -f '".settled."' && echo 1 || echo 0") + 0
 # Without the file the same plot command reads nothing there and draws no key entry.
 settled_data = have_settled ? settled : '/dev/null'
+# The family's members' own cycles, settled and fitted by horse scan (make gait-verdicts),
+# where the branch does not reach; optional.
+if (!exists("members")) members = '/nonexistent'
+have_members = system("test -f '".members."' && echo 1 || echo 0") + 0
 # Its tolerance, from its settings line.
 tol = have_verified ? system("sed -n 's/^# settings:.*tolerance \\([0-9.e+-]*\\);.*/\\1/p' '".verified."'") : ''
 if (!exists("name")) name = 'fig_continuation'
@@ -86,7 +90,8 @@ do for [fmt in 'pdf png'] {
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
          branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.5 lw 0.5 lc rgb '#aaaaaa' title 'branch (one FD Jacobian)', \
          settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with linespoints pt 9 ps 1.0 lc rgb '#2166ac' title 'verified (settled, simulated)', \
-         settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? NaN : column('max_modulus_a')) with points pt 8 ps 1.0 lc rgb '#555555' title 'not verified'
+         settled using 'mean_speed_m_per_s':((strcol('verdict') eq 'stable' || strcol('verdict') eq 'unstable') ? NaN : column('max_modulus_a')) with points pt 8 ps 1.0 lc rgb '#555555' title 'not verified', \
+         (have_members ? members : '/dev/null') using 'mean_speed_m_per_s':((strcol('scan_verdict') eq 'stable' || strcol('scan_verdict') eq 'unstable') ? column('max_modulus_a') : NaN) with linespoints pt 13 ps 0.9 lw 0.8 lc rgb '#e08214' title (have_members ? 'members, settled and fitted' : '')
     } else { if (!have_verified) {
     plot 1 with lines lc rgb '#000000' dt (4,3) title 'stability limit', \
          branch using 'mean_speed_m_per_s':'max_modulus' with linespoints pt 7 ps 0.8 lc rgb '#b2182b' title 'modulus (not verified)', \

@@ -286,7 +286,9 @@ int cmd_gait(int argc, char **argv)
                             "interpolated on it\n", a.branch, k);
             return HORSE_EXIT_BAD_INPUT;
         }
-    if ((rc = read_stable(a.verified, n, stable)) != HORSE_EXIT_OK)
+    /* --unverified takes any interval: the verified file is not read (it may be another
+     * branch's). */
+    if (!a.unverified && (rc = read_stable(a.verified, n, stable)) != HORSE_EXIT_OK)
         return rc;
     int k = -1;
     for (int j = 0; j + 1 < n; j++)

@@ -265,9 +265,11 @@ fi
 # and fitted (make continuation-soft-neck): the same figure for that family.
 SOFT_BRANCH=${SOFT_BRANCH:-experiments/continuation/soft-neck-branch.csv}
 SOFT_SETTLED=${SOFT_SETTLED:-experiments/continuation/soft-neck-branch-settled.csv}
+# and its 29 members' own cycles, settled and fitted (make gait-verdicts VERDICT_TABLE=soft-neck-family).
+SOFT_MEMBERS=${SOFT_MEMBERS:-experiments/continuation/verdicts-soft-neck-family.csv}
 if [ -f "$SOFT_BRANCH" ] && [ -f "$SOFT_SETTLED" ]; then
-    add_job "fig continuation soft neck" "$OUT/fig_continuation_soft_neck.png" "figures/fig_continuation.gp $GP_COMMON $SOFT_BRANCH $SOFT_SETTLED" \
-        "gnuplot -e \"out='$OUT'; name='fig_continuation_soft_neck'; family='The soft-neck family'; umax=8.0; branch='$SOFT_BRANCH'; verified='/nonexistent'; settled='$SOFT_SETTLED'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation_soft_neck.pdf"
+    add_job "fig continuation soft neck" "$OUT/fig_continuation_soft_neck.png" "figures/fig_continuation.gp $GP_COMMON $SOFT_BRANCH $SOFT_SETTLED$([ -f "$SOFT_MEMBERS" ] && echo " $SOFT_MEMBERS")" \
+        "gnuplot -e \"out='$OUT'; name='fig_continuation_soft_neck'; family='The soft-neck family'; umax=8.0; branch='$SOFT_BRANCH'; verified='/nonexistent'; settled='$SOFT_SETTLED'; members='$SOFT_MEMBERS'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation_soft_neck.pdf"
 else
     echo "figures: note: $SOFT_BRANCH or $SOFT_SETTLED does not exist (make continuation-soft-neck): no fig_continuation_soft_neck" >&2
 fi
