@@ -15,6 +15,19 @@
 #   bands.tex    the tolerance bands and their results (tests/test_bands.sh --check-only)
 #   jobs.txt     the command of every figure job (experiments/scripts/figures.sh --list)
 set -euo pipefail
+
+# verdict_note FILE: one sentence from make gait-verdicts' FILE: how many cycles are
+# stable by their simulated multipliers, the moduli's range, and the borderline trend tests.
+verdict_note() {
+    [ -f "$1" ] || { echo "not computed (make gait-verdicts)"; return; }
+    awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        { n++; a = $(c["max_modulus_a"]); b = $(c["max_modulus_b"]); m = a > b ? a : b
+          if (n == 1 || m < lo) lo = m; if (n == 1 || m > hi) hi = m
+          if ($(c["scan_verdict"]) == "stable") s++
+          if ($(c["borderline"]) == "yes") { p = $(c["p_5s"]) < $(c["p_40s"]) ? $(c["p_5s"]) " after 5\\,s" : $(c["p_40s"]) " after 40\\,s"
+                                          bl = bl (bl ? ", " : "") $(c["speed_m_per_s"]) "\\,m/s (p = " p ")" } }
+        END { printf "%d of %d cycles stable by their multipliers from simulation (largest moduli %.2f--%.2f); the trend test is borderline (0.025 $\\le$ p $<$ 0.1) at %s", s, n, lo, hi, bl ? bl : "none" }' "$1"
+}
 cd "$(dirname "$0")/.."
 
 OUT=${FIGURES_OUT:-figures/out}
@@ -84,18 +97,33 @@ mkdir -p "$B"
     done
     # Its verdicts both ways (make gait-verdicts): the trend test's p, borderline within a
     # factor 2 of 0.05, and the cycle's multiplier from simulation.
-    vf=experiments/continuation/verdicts-friction.csv
-    fv="not computed (make gait-verdicts)"
-    [ -f "$vf" ] && fv=$(awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-        { n++; a = $(c["max_modulus_a"]); b = $(c["max_modulus_b"]); m = a > b ? a : b
-          if (n == 1 || m < lo) lo = m; if (n == 1 || m > hi) hi = m
-          if ($(c["scan_verdict"]) == "stable") s++
-          if ($(c["borderline"]) == "yes") { p = $(c["p_5s"]) < $(c["p_40s"]) ? $(c["p_5s"]) " after 5\\,s" : $(c["p_40s"]) " after 40\\,s"
-                                          bl = bl (bl ? ", " : "") $(c["speed_m_per_s"]) "\\,m/s (p = " p ")" } }
-        END { printf "%d of %d cycles stable by their multipliers from simulation (largest moduli %.2f--%.2f); the trend test is borderline (0.025 $\\le$ p $<$ 0.1) at %s", s, n, lo, hi, bl ? bl : "none" }' "$vf")
+    fv=$(verdict_note experiments/continuation/verdicts-friction.csv)
     echo "\\newcommand{\\FrictionVerdicts}{$fv}"
+    echo "\\newcommand{\\SoftFamilyVerdicts}{$(verdict_note experiments/continuation/verdicts-soft-neck-family.csv)}"
     if [ -n "$ff" ]; then ff="${ff%; }\\,Hz"; else ff="not measured (make figures)"; fi
     echo "\\newcommand{\\FrictionFreqs}{$ff}"
+    # The soft-neck family's branch (make continuation-soft-neck): its points, how far it
+    # got, and its points settled and fitted from simulation: the verified stable ranges
+    # of U (between neighbouring stable points, as horse gait --family soft-neck reads them).
+    sb=${SOFT_BRANCH:-experiments/continuation/soft-neck-branch.csv}
+    ss=${SOFT_SETTLED:-experiments/continuation/soft-neck-branch-settled.csv}
+    sn="not computed (make continuation-soft-neck)"
+    [ -f "$sb" ] && [ -f "$ss" ] && sn=$(awk -F, '
+        FNR == 1 { f++ } /^# the branch ended/ && f == 1 { sub(/^# the branch ended /, ""); why = $0; next }
+        /^#/ { next }
+        f == 1 && !h1 { for (i = 1; i <= NF; i++) b[$i] = i; h1 = 1; next }
+        f == 1 { n++; u[n - 1] = $(b["u_m_per_s"]); v[n - 1] = $(b["mean_speed_m_per_s"]); next }
+        f == 2 && !h2 { for (i = 1; i <= NF; i++) c[$i] = i; h2 = 1; next }
+        f == 2 && $(c["item"]) ~ /^point-/ { k = substr($(c["item"]), 7) + 0; seen[k] = 1; m++
+            d = $(c["verdict"]); if (d == "stable") { st[k] = 1; ns++ } else if (d == "unstable") nu++; else nv++
+            a = $(c["max_modulus_a"]); if (d == "stable" || d == "unstable") { if (!lo || a < lo) lo = a; if (a > hi) hi = a } }
+        END { for (k = 0; k + 1 < n; k++) if (st[k] && st[k + 1]) { j = k + 1; while (j + 1 < n && st[j + 1]) j++
+                  r = r (r ? ", " : "") sprintf("%.2f--%.2f", u[k], u[j]); k = j - 1 }
+              if (why == "") why = sprintf("its computation stopped at U = %.2f\\,m/s", u[n - 1])
+              gsub(/[_%&#$]/, "\\\\&", why)
+              printf "%d points from $U$ = %.2f to %.2f\\,m/s (mean speeds %.2f--%.2f\\,m/s; %s); of %d settled and fitted, %d stable, %d unstable and %d unverified (the two estimates part), largest moduli %.2f--%.2f; verified stable for $U$ in %s\\,m/s",
+                     n, u[0], u[n - 1], v[0], v[n - 1], why, m, ns, nu, nv, lo, hi, r ? r : "no range" }' "$sb" "$ss")
+    echo "\\newcommand{\\SoftBranchNote}{$sn}"
     # The largest Floquet multiplier modulus of each gait (tests/reference/results.csv,
     # make reference; horse orbit), "--" where no period-1 orbit was found.
     ref=tests/reference/results.csv
