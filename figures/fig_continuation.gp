@@ -26,6 +26,7 @@ tol = have_verified ? system("sed -n 's/^# settings:.*tolerance \\([0-9.e+-]*\\)
 if (!exists("name")) name = 'fig_continuation'
 # Which family (the title's words) and the speeds drawn.
 if (!exists("family")) family = 'The paper-valued family'
+if (!exists("umin")) umin = 5.0
 if (!exists("umax")) umax = 7.5
 
 # The four values of a verified point: fd 1e-5, 1e-4, 1e-6 at 1e-8, 1e-5 at 1e-10.
@@ -47,7 +48,7 @@ do for [fmt in 'pdf png'] {
     set grid lc rgb '#dddddd' lw 1 dt solid
     set xlabel 'mean speed (m/s)'
     # Whole and half metres a second: finer ticks run into each other at this width.
-    set xrange [5.0:umax]
+    set xrange [umin:umax]
     set xtics 5.0, 0.5, umax format '%.1f'
     set mxtics 5
     # Keys where the curves are not: above the flat period, left of the rising stride

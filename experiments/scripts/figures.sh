@@ -269,7 +269,7 @@ SOFT_SETTLED=${SOFT_SETTLED:-experiments/continuation/soft-neck-branch-settled.c
 SOFT_MEMBERS=${SOFT_MEMBERS:-experiments/continuation/verdicts-soft-neck-family.csv}
 if [ -f "$SOFT_BRANCH" ] && [ -f "$SOFT_SETTLED" ]; then
     add_job "fig continuation soft neck" "$OUT/fig_continuation_soft_neck.png" "figures/fig_continuation.gp $GP_COMMON $SOFT_BRANCH $SOFT_SETTLED$([ -f "$SOFT_MEMBERS" ] && echo " $SOFT_MEMBERS")" \
-        "gnuplot -e \"out='$OUT'; name='fig_continuation_soft_neck'; family='The soft-neck family'; umax=8.0; branch='$SOFT_BRANCH'; verified='/nonexistent'; settled='$SOFT_SETTLED'; members='$SOFT_MEMBERS'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation_soft_neck.pdf"
+        "gnuplot -e \"out='$OUT'; name='fig_continuation_soft_neck'; family='The soft-neck family'; umin=4.8; umax=8.0; branch='$SOFT_BRANCH'; verified='/nonexistent'; settled='$SOFT_SETTLED'; members='$SOFT_MEMBERS'\" figures/fig_continuation.gp && $PDF_DATE $OUT/fig_continuation_soft_neck.pdf"
 else
     echo "figures: note: $SOFT_BRANCH or $SOFT_SETTLED does not exist (make continuation-soft-neck): no fig_continuation_soft_neck" >&2
 fi
