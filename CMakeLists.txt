@@ -409,7 +409,7 @@ set_tests_properties(test_continuation_verify PROPERTIES LABELS "cli;orbit;quick
 # branch is verified unstable (6.3 m/s) is refused (docs/orbit.md, "A gait at any speed").
 add_test(NAME test_gait_cmd
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_gait_cmd.sh $<TARGET_FILE:horse>
-            ${CMAKE_CURRENT_SOURCE_DIR} 6.3 5.45 5.9 6.7)
+            ${CMAKE_CURRENT_SOURCE_DIR} 6.3 5.45 5.9 6.7 soft-neck:5.45)
 set_tests_properties(test_gait_cmd PROPERTIES LABELS "cli;orbit" TIMEOUT 600)
 
 # The distance slid (docs/figures.md): the model's L_slid against the sampled path.
