@@ -59,7 +59,7 @@ do for [fmt in 'pdf png'] {
         set label 91 sprintf('{/*0.75 (c) red: verified (fits to simulated strides after two disturbances agree within %s, in kind); grey: FD, 4 settings (bars), 1 a point (line)%s.}', tol, have_settled ? '; blue: settled first' : '') at screen 0.01, screen 0.065 left
     } else {
         if (have_settled) {
-            set label 91 '{/*0.75 (c) grey: one FD Jacobian a point (step 1e-5, accuracy 1e-8); blue: settled onto the cycle, then fitted to simulated strides after two disturbances (horse scan): filled verified, open not.}' at screen 0.01, screen 0.065 left
+            set label 91 '{/*0.75 (c) grey: one FD Jacobian a point; blue: the branch points, orange: the members, each settled onto its cycle and fitted to simulated strides after two disturbances.}' at screen 0.01, screen 0.065 left
         } else {
             set label 91 '{/*0.75 (c): not verified: one FD Jacobian a point (step 1e-5, accuracy 1e-8); make continuation-verify checks points.}' at screen 0.01, screen 0.065 left
         }
