@@ -234,7 +234,9 @@ stability-map: all
 # at speeds of the family's verified stable range (gaits from horse gait) and at the
 # table's own gaits; each item a job (about 25 s of one core;
 # experiments/scripts/robustness_branch.sh; resumable), into
-# experiments/continuation/robustness-branch-paper.csv, which fig_robustness draws.
+# experiments/continuation/robustness-branch-paper.csv, which fig_robustness draws; and
+# at the soft-neck family's 29 members (make family-soft-neck), each from its own start,
+# into experiments/continuation/robustness-family-soft-neck.csv.
 ROBUSTNESS_BRANCH_ITEMS ?= $(foreach u,5.20 5.25 5.30 5.35 5.40 5.45 5.50 5.55 5.60 5.65 5.70 \
                               5.75 5.80 5.85 5.90 5.95 6.00 6.05 6.10 6.15 6.68 6.72,u-$(u)) \
                           $(CONTINUATION_GAITS)
@@ -242,6 +244,8 @@ ROBUSTNESS_BRANCH_ITEMS ?= $(foreach u,5.20 5.25 5.30 5.35 5.40 5.45 5.50 5.55 5
 robustness-branch: all
 	HORSE=$(BUILD)/horse OUT=experiments/continuation/robustness-branch-paper.csv \
 	    bash experiments/scripts/robustness_branch.sh $(ROBUSTNESS_BRANCH_ITEMS)
+	HORSE=$(BUILD)/horse OUT=experiments/continuation/robustness-family-soft-neck.csv \
+	    bash experiments/scripts/robustness_branch.sh $(sort $(wildcard $(SOFT_FAMILY)/gallop-*.ini))
 
 # Two verdicts for every gait of a table (#36's robust verdicts): horse check's trend p
 # in both windows, marked borderline within a factor 2 of 0.05, beside the leading

@@ -17,6 +17,10 @@ if (!exists('branch')) branch = 'experiments/continuation/robustness-branch-pape
 have_branch = system("test -f '".branch."' && echo 1 || echo 0") + 0
 bseg = have_branch ? "< awk -F, '/^#/ || $1 == \"item\" || $1 !~ /^u-/ { next } n && $3 - last > 0.1 { print \"\" } { print; n = 1; last = $3 }' '".branch."'" : '/dev/null'
 btab = have_branch ? "< awk -F, '$1 ~ /^table-/' '".branch."'" : '/dev/null'
+# The soft-neck family's 29 members (make robustness-branch), as thin lines through the
+# table's points; /dev/null when absent.
+if (!exists('family')) family = 'experiments/continuation/robustness-family-soft-neck.csv'
+sfam = system("test -f '".family."' && echo 1 || echo 0") + 0 ? family : '/dev/null'
 
 do for [fmt in 'pdf png'] {
     eval term_for(fmt, name, 18, 12)
@@ -36,6 +40,7 @@ do for [fmt in 'pdf png'] {
     plot 20 with lines lc rgb '#000000' dt (4,3) title 'paper: >= 20 %', \
          r using 'speed_m_s':'cut_pct' with linespoints pt 7 ps 1.2 lc rgb '#b2182b' title 'clean', \
          r using 'speed_m_s':'cut_paper_pct' with points pt 6 ps 1.5 lc rgb '#b2182b' title 'trends', \
+         sfam using 3:5 with lines lw 1 lc rgb '#b2182b' title (sfam eq '/dev/null' ? '' : 'soft-neck family'), \
          bseg using 3:5 with lines lw 2 lc rgb '#4d9221' title 'paper-valued family', \
          btab using 3:5 with points pt 4 ps 1.2 lc rgb '#4d9221' title 'paper-valued table'
     unset label
@@ -47,6 +52,8 @@ do for [fmt in 'pdf png'] {
     set ytics 0, 0.5, 2
     plot r using 'speed_m_s':'push_m_s' with linespoints pt 7 ps 1.2 lc rgb '#2166ac' title 'forward', \
          r using 'speed_m_s':'pull_m_s' with linespoints pt 5 ps 1.2 lc rgb '#ef8a62' title 'backward', \
+         sfam using 3:7 with lines lw 1 lc rgb '#2166ac' notitle, \
+         sfam using 3:8 with lines lw 1 lc rgb '#ef8a62' notitle, \
          bseg using 3:7 with lines lw 2 lc rgb '#2166ac' dt (6,3) title 'family, forward', \
          bseg using 3:8 with lines lw 2 lc rgb '#ef8a62' dt (6,3) title 'family, backward'
 
@@ -56,6 +63,7 @@ do for [fmt in 'pdf png'] {
     set ytics autofreq
     unset key
     plot r using 'speed_m_s':'step_cm' with linespoints pt 7 ps 1.2 lc rgb '#222222' notitle, \
+         sfam using 3:9 with lines lw 1 lc rgb '#222222' notitle, \
          bseg using 3:9 with lines lw 2 lc rgb '#4d9221' notitle, \
          btab using 3:9 with points pt 4 ps 1.2 lc rgb '#4d9221' notitle
     set key opaque box

@@ -247,7 +247,8 @@ fig_td_inputs="figures/fig_touchdown.gp $GP_COMMON figures/ref/touchdown_horses.
 add_job "fig touchdown" "$OUT/fig_touchdown.png" "$fig_td_inputs" "$(gp_cmd figures/fig_touchdown.gp $OUT/fig_touchdown.pdf)"
 # The same searches along the paper-valued family (make robustness-branch), committed data.
 ROBUST_BRANCH=${ROBUST_BRANCH:-experiments/continuation/robustness-branch-paper.csv}
-add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv$([ -f "$ROBUST_BRANCH" ] && echo " $ROBUST_BRANCH")" "gnuplot -e \"tables='$TABLES'; out='$OUT'; branch='$ROBUST_BRANCH'\" figures/fig_robustness.gp && $PDF_DATE $OUT/fig_robustness.pdf"
+ROBUST_FAMILY=${ROBUST_FAMILY:-experiments/continuation/robustness-family-soft-neck.csv}
+add_job "fig robustness" "$OUT/fig_robustness.png" "figures/fig_robustness.gp $GP_COMMON $TABLES/table_robustness.csv$([ -f "$ROBUST_BRANCH" ] && echo " $ROBUST_BRANCH")$([ -f "$ROBUST_FAMILY" ] && echo " $ROBUST_FAMILY")" "gnuplot -e \"tables='$TABLES'; out='$OUT'; branch='$ROBUST_BRANCH'; family='$ROBUST_FAMILY'\" figures/fig_robustness.gp && $PDF_DATE $OUT/fig_robustness.pdf"
 # The continuation branch is committed data (make continuation, about an hour): the
 # figure only plots it.
 BRANCH=${BRANCH:-experiments/continuation/gallop-branch.csv}
