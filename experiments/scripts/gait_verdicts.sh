@@ -27,9 +27,7 @@ job_list_begin "$dir"
 for g in "$@"; do
     [ -f "$g" ] || die "$g does not exist"
     name=$(basename "$g" .ini)
-    k=$(awk '/^\[/ { s = ($0 ~ /^\[controller\]/) } s && $1 == "k_neck" { print $3; exit }' "$g")
-    [ -n "$k" ] || k=$("$HORSE" params 2>/dev/null | awk '$1 == "controller.k_neck" { print $2; exit }')
-    [ -n "$k" ] || die "$g: no controller.k_neck, and horse params names no default"
+    k=$(gait_value "$g" controller k_neck) || exit 1
     [ -f "$dir/$name.scan.csv" ] && [ -f "$dir/$name.check.json" ] && continue
     # horse check exits 4 for a gait that fails the test: a verdict, not a failure.
     job_list_add "$name" "$dir/$name.scan.csv" \

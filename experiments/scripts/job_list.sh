@@ -9,6 +9,10 @@
 #   job_list_run N NOTE       "WHAT: k of N to compute, JOBS at a time (NOTE)", then the
 #                             jobs; the list removed; jobs.sh's status
 #   job_list_gather OUT FUNC  FUNC's output into OUT: a temporary file, then renamed
+#   gait_value GAIT SECTION KEY
+#                             the gait file's value of SECTION.KEY, or the model's
+#                             default ($HORSE params) where the file has none; dies
+#                             when neither names one
 
 job_list_begin() {
     JOB_DIR=$1
@@ -33,4 +37,12 @@ job_list_run() {
 job_list_gather() {
     local tmp=$1.tmp.$$
     "$2" >"$tmp" && mv "$tmp" "$1" || { rm -f "$tmp"; die "cannot write $1"; }
+}
+
+gait_value() {
+    local v
+    v=$(awk -v s="[$2]" -v k="$3" '/^\[/ { in_s = ($1 == s) } in_s && $1 == k { print $3; exit }' "$1")
+    [ -n "$v" ] || v=$("$HORSE" params 2>/dev/null | awk -v k="$2.$3" '$1 == k { print $2; exit }')
+    [ -n "$v" ] || die "$1: no $2.$3, and horse params names no default"
+    printf '%s\n' "$v"
 }

@@ -29,9 +29,7 @@ die() { echo "$WHAT: $*" >&2; exit 1; }
 [ -f "$BRANCH" ] || die "no branch $BRANCH (make continuation)"
 first=$(ls "$TABLE"/gallop-*.ini 2>/dev/null | head -n1)
 [ -n "$first" ] || die "no gait files in $TABLE"
-k_neck=$(awk '/^\[/ { s = ($0 ~ /^\[controller\]/) } s && $1 == "k_neck" { print $3; exit }' "$first")
-[ -n "$k_neck" ] || k_neck=$("$HORSE" params 2>/dev/null | awk '$1 == "controller.k_neck" { print $2; exit }')
-[ -n "$k_neck" ] || die "$first has no controller.k_neck, and horse params names no default"
+k_neck=$(gait_value "$first" controller k_neck) || exit 1
 dir=${OUT%.csv}.points
 job_list_begin "$dir"
 for item in "$@"; do
